@@ -1,0 +1,391 @@
+// VectorFunction: a function R^n -> R^m with its value, sparse Jacobian and the sparse Hessian of
+// a weighted sum of its outputs, all exact.
+//
+// A function written once as a template on the scalar type,
+//   template <class T> void operator()(const VecIn<T>& z, VecOut<T>& out) const,
+// becomes a VectorFunction through make_ad_function. Its patterns are found once by tracing
+// (tracer.hpp); derivatives come from forward-mode dual numbers whose capacity is the number of
+// inputs that actually appear (Jacobian) or appear nonlinearly (Hessian). Functions that cannot be
+// templated (a collision library, say) implement FunctionImpl directly.
+//
+// A VectorFunction is immutable and can be shared; evaluation scratch lives in a Workspace made
+// once per evaluator, so evaluation allocates nothing. A Workspace is not shared between threads.
+#pragma once
+
+#include <algorithm>
+#include <memory>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "dcol/ad/dual.hpp"
+#include "dcol/ad/dual2.hpp"
+#include "dcol/ad/tracer.hpp"
+#include "dcol/core/error.hpp"
+#include "dcol/core/sparsity.hpp"
+#include "dcol/core/types.hpp"
+
+namespace dcol::ad {
+
+class FunctionWorkspace {
+ public:
+  virtual ~FunctionWorkspace() = default;
+};
+
+// The engine behind a VectorFunction. Jacobian values follow jacobian_pattern() (m x n, sorted by
+// row then column); Hessian values follow hessian_pattern() (n x n lower triangle, row >= col).
+class FunctionImpl {
+ public:
+  virtual ~FunctionImpl() = default;
+  virtual std::unique_ptr<FunctionWorkspace> make_workspace() const = 0;
+  virtual void eval(FunctionWorkspace& ws, const double* z, double* out) const = 0;
+  virtual void jacobian(FunctionWorkspace& ws, const double* z, double* out,
+                        double* jac) const = 0;
+  // Writes sum_i weights[i] * d2 out_i / dz2 at the Hessian pattern's entries.
+  virtual void hessian(FunctionWorkspace& ws, const double* z, const double* weights,
+                       double* hess) const = 0;
+
+  const std::string& name() const { return name_; }
+  int num_inputs() const { return num_inputs_; }
+  int num_outputs() const { return num_outputs_; }
+  const SparsityPattern& jacobian_pattern() const { return jacobian_pattern_; }
+  const SparsityPattern& hessian_pattern() const { return hessian_pattern_; }
+
+ protected:
+  FunctionImpl(std::string name, int num_inputs, int num_outputs)
+      : name_(std::move(name)), num_inputs_(num_inputs), num_outputs_(num_outputs) {}
+  std::string name_;
+  int num_inputs_;
+  int num_outputs_;
+  SparsityPattern jacobian_pattern_;
+  SparsityPattern hessian_pattern_;
+};
+
+class VectorFunction {
+ public:
+  class Workspace {
+   public:
+    Workspace() = default;
+    explicit Workspace(std::unique_ptr<FunctionWorkspace> ws) : ws_(std::move(ws)) {}
+    FunctionWorkspace& get() { return *ws_; }
+
+   private:
+    std::unique_ptr<FunctionWorkspace> ws_;
+  };
+
+  VectorFunction() = default;
+  explicit VectorFunction(std::shared_ptr<const FunctionImpl> impl) : impl_(std::move(impl)) {}
+
+  bool valid() const { return impl_ != nullptr; }
+  const std::string& name() const { return impl_->name(); }
+  int num_inputs() const { return impl_->num_inputs(); }
+  int num_outputs() const { return impl_->num_outputs(); }
+  const SparsityPattern& jacobian_pattern() const { return impl_->jacobian_pattern(); }
+  const SparsityPattern& hessian_pattern() const { return impl_->hessian_pattern(); }
+
+  Workspace make_workspace() const { return Workspace(impl_->make_workspace()); }
+  void eval(Workspace& ws, const double* z, double* out) const { impl_->eval(ws.get(), z, out); }
+  void jacobian(Workspace& ws, const double* z, double* out, double* jac) const {
+    impl_->jacobian(ws.get(), z, out, jac);
+  }
+  void hessian(Workspace& ws, const double* z, const double* weights, double* hess) const {
+    impl_->hessian(ws.get(), z, weights, hess);
+  }
+
+ private:
+  std::shared_ptr<const FunctionImpl> impl_;
+};
+
+namespace detail {
+
+constexpr int kMaxHessianCapacity = 32;
+
+inline int capacity_for(int n) {
+  for (int c : {4, 8, 16, 32}) {
+    if (n <= c) return c;
+  }
+  return 32;
+}
+
+template <class Visitor>
+decltype(auto) with_capacity(int capacity, Visitor&& visit) {
+  switch (capacity) {
+    case 4:
+      return visit(std::integral_constant<int, 4>{});
+    case 8:
+      return visit(std::integral_constant<int, 8>{});
+    case 16:
+      return visit(std::integral_constant<int, 16>{});
+    default:
+      return visit(std::integral_constant<int, 32>{});
+  }
+}
+
+// A deterministic spread of nominal values in [-1.7, 1.7] without zeros, for tracing.
+inline double nominal_value(int trial, int input) {
+  unsigned s = 2654435761u * static_cast<unsigned>(input + 1) + 40503u * static_cast<unsigned>(trial + 1);
+  s ^= s >> 13;
+  s *= 0x5bd1e995u;
+  s ^= s >> 15;
+  const double u = (s % 10007u) / 10006.0;  // [0, 1]
+  const double magnitude = 0.3 + 1.4 * u;
+  return (s & 1u) ? magnitude : -magnitude;
+}
+
+class JacobianBuffers {
+ public:
+  virtual ~JacobianBuffers() = default;
+};
+template <int C>
+class JacobianBuffersOf : public JacobianBuffers {
+ public:
+  JacobianBuffersOf(int n, int m) : in(n), out(m) {}
+  std::vector<Dual<C>> in, out;
+};
+class HessianBuffers {
+ public:
+  virtual ~HessianBuffers() = default;
+};
+template <int C>
+class HessianBuffersOf : public HessianBuffers {
+ public:
+  HessianBuffersOf(int n, int m) : in(n), out(m) {}
+  std::vector<Dual2<C>> in, out;
+};
+
+class AdWorkspace : public FunctionWorkspace {
+ public:
+  std::unique_ptr<JacobianBuffers> jac;
+  std::unique_ptr<HessianBuffers> hess;
+};
+
+template <class F>
+class AdFunction final : public FunctionImpl {
+ public:
+  AdFunction(std::string name, int num_inputs, int num_outputs, F f)
+      : FunctionImpl(std::move(name), num_inputs, num_outputs), f_(std::move(f)) {
+    if (num_inputs > kTracerMaxInputs) {
+      throw InputError("function '" + name_ + "' has " + std::to_string(num_inputs) +
+                       " inputs; automatic differentiation supports at most " +
+                       std::to_string(kTracerMaxInputs));
+    }
+    trace();
+    plan_jacobian();
+    plan_hessian();
+  }
+
+  std::unique_ptr<FunctionWorkspace> make_workspace() const override {
+    auto ws = std::make_unique<AdWorkspace>();
+    const int n = num_inputs_, m = num_outputs_;
+    if (!jac_columns_.empty()) {
+      with_capacity(jac_capacity_, [&](auto c) {
+        ws->jac = std::make_unique<JacobianBuffersOf<decltype(c)::value>>(n, m);
+      });
+    }
+    if (!hess_inputs_.empty()) {
+      with_capacity(hess_capacity_, [&](auto c) {
+        ws->hess = std::make_unique<HessianBuffersOf<decltype(c)::value>>(n, m);
+      });
+    }
+    return ws;
+  }
+
+  void eval(FunctionWorkspace&, const double* z, double* out) const override {
+    std::fill(out, out + num_outputs_, 0.0);
+    call<double>(z, out);
+  }
+
+  void jacobian(FunctionWorkspace& ws, const double* z, double* out, double* jac) const override {
+    if (jac_columns_.empty()) {
+      eval(ws, z, out);
+      return;
+    }
+    with_capacity(jac_capacity_, [&](auto c) { jacobian_with<decltype(c)::value>(ws, z, out, jac); });
+  }
+
+  void hessian(FunctionWorkspace& ws, const double* z, const double* weights,
+               double* hess) const override {
+    if (hess_inputs_.empty()) return;
+    with_capacity(hess_capacity_,
+                  [&](auto c) { hessian_with<decltype(c)::value>(ws, z, weights, hess); });
+  }
+
+ private:
+  template <class T>
+  void call(const T* z, T* out) const {
+    VecIn<T> zin(z, num_inputs_);
+    VecOut<T> zout(out, num_outputs_);
+    f_(zin, zout);
+  }
+
+  void trace() {
+    const int n = num_inputs_, m = num_outputs_;
+    std::vector<Dependencies> output_deps(m);
+    std::vector<Dependencies> hessian_rows(n);
+    std::vector<Tracer> in(n), out(m);
+    for (int trial = 0; trial < 3; ++trial) {
+      HessianRecorder recorder(n);
+      for (int i = 0; i < n; ++i) in[i] = Tracer(nominal_value(trial, i), i);
+      std::fill(out.begin(), out.end(), Tracer());
+      call<Tracer>(in.data(), out.data());
+      for (int i = 0; i < m; ++i) output_deps[i] |= out[i].deps;
+      for (int i = 0; i < n; ++i) hessian_rows[i] |= recorder.rows()[i];
+    }
+    for (int i = 0; i < m; ++i) {
+      for (int j = 0; j < n; ++j) {
+        if (output_deps[i][j]) jacobian_pattern_.push_back({i, j});
+      }
+    }
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j <= i; ++j) {
+        if (hessian_rows[i][j]) hessian_pattern_.push_back({i, j});
+      }
+    }
+  }
+
+  void plan_jacobian() {
+    std::vector<int> slot(num_inputs_, -1);
+    for (const auto& e : jacobian_pattern_) slot[e.col] = 0;
+    for (int j = 0; j < num_inputs_; ++j) {
+      if (slot[j] == 0) jac_columns_.push_back(j);
+    }
+    jac_capacity_ = capacity_for(static_cast<int>(jac_columns_.size()));
+    const int chunks =
+        (static_cast<int>(jac_columns_.size()) + jac_capacity_ - 1) / jac_capacity_;
+    jac_entries_by_chunk_.assign(chunks, {});
+    std::vector<int> position(num_inputs_, -1);
+    for (int k = 0; k < static_cast<int>(jac_columns_.size()); ++k) position[jac_columns_[k]] = k;
+    for (int e = 0; e < static_cast<int>(jacobian_pattern_.size()); ++e) {
+      const int p = position[jacobian_pattern_[e].col];
+      jac_entries_by_chunk_[p / jac_capacity_].push_back({e, p % jac_capacity_});
+    }
+  }
+
+  // Hessian inputs are seeded all at once when they fit one second-order dual; otherwise in
+  // passes over pairs of half-capacity chunks, each pass giving the blocks between its two chunks.
+  void plan_hessian() {
+    std::vector<bool> used(num_inputs_, false);
+    for (const auto& e : hessian_pattern_) used[e.row] = used[e.col] = true;
+    std::vector<int> slot(num_inputs_, -1);
+    for (int j = 0; j < num_inputs_; ++j) {
+      if (used[j]) {
+        slot[j] = static_cast<int>(hess_inputs_.size());
+        hess_inputs_.push_back(j);
+      }
+    }
+    const int count = static_cast<int>(hess_inputs_.size());
+    if (count == 0) return;
+    hess_capacity_ = capacity_for(count);
+    const int chunk = count <= kMaxHessianCapacity ? kMaxHessianCapacity : kMaxHessianCapacity / 2;
+    const int chunks = (count + chunk - 1) / chunk;
+    auto pass_of = [&](int a, int b) {  // a <= b; chunk pairs in row-major order
+      if (chunks == 1) return 0;
+      if (a == b) b = a + 1 < chunks ? a + 1 : a - 1;
+      if (a > b) std::swap(a, b);
+      return a * chunks + b;
+    };
+    std::vector<int> pass_index(chunks * chunks, -1);
+    for (int e = 0; e < static_cast<int>(hessian_pattern_.size()); ++e) {
+      const int sr = slot[hessian_pattern_[e].row], sc = slot[hessian_pattern_[e].col];
+      const int key = pass_of(std::min(sr / chunk, sc / chunk), std::max(sr / chunk, sc / chunk));
+      if (pass_index[key] < 0) {
+        pass_index[key] = static_cast<int>(hess_passes_.size());
+        HessianPass pass;
+        pass.first_chunk = chunks == 1 ? 0 : key / chunks;
+        pass.second_chunk = chunks == 1 ? -1 : key % chunks;
+        hess_passes_.push_back(pass);
+      }
+      HessianPass& pass = hess_passes_[pass_index[key]];
+      auto local = [&](int s) {
+        const int c = s / chunk;
+        return c == pass.first_chunk ? s % chunk : chunk + s % chunk;
+      };
+      const int a = std::max(local(sr), local(sc)), b = std::min(local(sr), local(sc));
+      pass.entries.push_back({e, a * (a + 1) / 2 + b});
+    }
+    hess_chunk_ = chunk;
+  }
+
+  template <int C>
+  void jacobian_with(FunctionWorkspace& ws, const double* z, double* out, double* jac) const {
+    auto& buffers = static_cast<JacobianBuffersOf<C>&>(*static_cast<AdWorkspace&>(ws).jac);
+    const int n = num_inputs_, m = num_outputs_;
+    const int columns = static_cast<int>(jac_columns_.size());
+    for (int chunk = 0; chunk * C < columns; ++chunk) {
+      for (int i = 0; i < n; ++i) buffers.in[i] = Dual<C>(z[i]);
+      for (int s = 0; s < C && chunk * C + s < columns; ++s) {
+        buffers.in[jac_columns_[chunk * C + s]].d[s] = 1.0;
+      }
+      std::fill(buffers.out.begin(), buffers.out.end(), Dual<C>());
+      call<Dual<C>>(buffers.in.data(), buffers.out.data());
+      if (chunk == 0) {
+        for (int i = 0; i < m; ++i) out[i] = buffers.out[i].v;
+      }
+      for (const auto& [entry, s] : jac_entries_by_chunk_[chunk]) {
+        jac[entry] = buffers.out[jacobian_pattern_[entry].row].d[s];
+      }
+    }
+  }
+
+  template <int C>
+  void hessian_with(FunctionWorkspace& ws, const double* z, const double* weights,
+                    double* hess) const {
+    auto& buffers = static_cast<HessianBuffersOf<C>&>(*static_cast<AdWorkspace&>(ws).hess);
+    const int n = num_inputs_, m = num_outputs_;
+    const int count = static_cast<int>(hess_inputs_.size());
+    std::fill(hess, hess + hessian_pattern_.size(), 0.0);
+    for (const HessianPass& pass : hess_passes_) {
+      for (int i = 0; i < n; ++i) buffers.in[i] = Dual2<C>(z[i]);
+      for (int part = 0; part < 2; ++part) {
+        const int c = part == 0 ? pass.first_chunk : pass.second_chunk;
+        if (c < 0) continue;
+        for (int s = 0; s < hess_chunk_ && c * hess_chunk_ + s < count; ++s) {
+          buffers.in[hess_inputs_[c * hess_chunk_ + s]].g[part * hess_chunk_ + s] = 1.0;
+        }
+      }
+      std::fill(buffers.out.begin(), buffers.out.end(), Dual2<C>());
+      call<Dual2<C>>(buffers.in.data(), buffers.out.data());
+      for (int i = 0; i < m; ++i) {
+        const double w = weights[i];
+        if (w == 0.0) continue;
+        const auto& h = buffers.out[i].h;
+        for (const auto& [entry, packed] : pass.entries) hess[entry] += w * h[packed];
+      }
+    }
+  }
+
+  struct ChunkEntry {
+    int entry;
+    int slot;
+  };
+  struct HessianPass {
+    int first_chunk = 0;
+    int second_chunk = -1;
+    std::vector<ChunkEntry> entries;  // slot: index into the packed Hessian of this pass
+  };
+
+  F f_;
+  std::vector<int> jac_columns_;
+  int jac_capacity_ = 4;
+  std::vector<std::vector<ChunkEntry>> jac_entries_by_chunk_;
+  std::vector<int> hess_inputs_;
+  int hess_capacity_ = 4;
+  int hess_chunk_ = kMaxHessianCapacity;
+  std::vector<HessianPass> hess_passes_;
+};
+
+}  // namespace detail
+
+// Wraps f, callable as f(const VecIn<T>&, VecOut<T>&) for every scalar type T, as a
+// VectorFunction with n inputs and m outputs. `name` appears in error messages.
+template <class F>
+VectorFunction make_ad_function(std::string name, int num_inputs, int num_outputs, F f) {
+  if (num_inputs < 0 || num_outputs < 0) {
+    throw InputError("function '" + name + "': negative input or output count");
+  }
+  return VectorFunction(std::make_shared<detail::AdFunction<std::decay_t<F>>>(
+      std::move(name), num_inputs, num_outputs, std::move(f)));
+}
+
+}  // namespace dcol::ad

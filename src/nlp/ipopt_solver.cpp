@@ -1,0 +1,360 @@
+// The Ipopt 3.11 adapter. This is the only translation unit that includes Ipopt.
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <string>
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+
+#include "dcol/core/error.hpp"
+#include "dcol/nlp/solver.hpp"
+
+namespace dcol::nlp {
+
+const char* to_string(SolveStatus status) {
+  switch (status) {
+    case SolveStatus::kSolved:
+      return "solved";
+    case SolveStatus::kSolvedAcceptable:
+      return "solved to acceptable level";
+    case SolveStatus::kInfeasible:
+      return "locally infeasible";
+    case SolveStatus::kMaxIterations:
+      return "maximum iterations reached";
+    case SolveStatus::kMaxTime:
+      return "maximum time reached";
+    case SolveStatus::kDiverging:
+      return "diverging iterates";
+    case SolveStatus::kRestorationFailed:
+      return "restoration failed";
+    case SolveStatus::kStepFailed:
+      return "step computation failed";
+    case SolveStatus::kTooFewDegreesOfFreedom:
+      return "too few degrees of freedom";
+    case SolveStatus::kEvaluationError:
+      return "evaluation error";
+    case SolveStatus::kUserStop:
+      return "stopped by callback";
+    case SolveStatus::kSolverError:
+      return "solver error";
+  }
+  return "unknown";
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Bridges a dcol::nlp::Problem to Ipopt's TNLP. No exception leaves these methods: failures are
+// recorded and reported to Ipopt as evaluation errors, so that Ipopt unwinds normally.
+class TnlpAdapter : public Ipopt::TNLP {
+ public:
+  TnlpAdapter(Problem& problem, const StartPoint& start, const IterationCallback& callback,
+              bool use_scaling, SolveResult& result)
+      : problem_(problem),
+        start_(start),
+        callback_(callback),
+        use_scaling_(use_scaling),
+        result_(result) {}
+
+  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
+                    Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override {
+    n = problem_.num_variables();
+    m = problem_.num_constraints();
+    nnz_jac_g = static_cast<Ipopt::Index>(problem_.jacobian_pattern().size());
+    nnz_h_lag = static_cast<Ipopt::Index>(problem_.hessian_pattern().size());
+    index_style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index m,
+                       Ipopt::Number* g_l, Ipopt::Number* g_u) override {
+    return guarded([&] {
+      Eigen::Map<VectorXd> xl(x_l, n), xu(x_u, n), gl(g_l, m), gu(g_u, m);
+      problem_.bounds(xl, xu, gl, gu);
+      return true;
+    });
+  }
+
+  bool get_scaling_parameters(Ipopt::Number& obj_scaling, bool& use_x_scaling, Ipopt::Index n,
+                              Ipopt::Number* x_scaling, bool& use_g_scaling, Ipopt::Index m,
+                              Ipopt::Number* g_scaling) override {
+    use_x_scaling = use_g_scaling = false;
+    obj_scaling = 1.0;
+    if (!use_scaling_) return true;
+    return guarded([&] {
+      Eigen::Map<VectorXd> xs(x_scaling, n), gs(g_scaling, m);
+      if (problem_.scaling(obj_scaling, xs, gs)) use_x_scaling = use_g_scaling = true;
+      return true;
+    });
+  }
+
+  bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z,
+                          Ipopt::Number* z_L, Ipopt::Number* z_U, Ipopt::Index m,
+                          bool init_lambda, Ipopt::Number* lambda) override {
+    if (init_x) std::copy(start_.x.data(), start_.x.data() + n, x);
+    if (init_z) {
+      if (start_.bound_lower_multipliers.size() != n) return false;
+      std::copy_n(start_.bound_lower_multipliers.data(), n, z_L);
+      std::copy_n(start_.bound_upper_multipliers.data(), n, z_U);
+    }
+    if (init_lambda) {
+      if (start_.constraint_multipliers.size() != m) return false;
+      std::copy_n(start_.constraint_multipliers.data(), m, lambda);
+    }
+    return true;
+  }
+
+  bool eval_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number& obj_value) override {
+    return timed([&] { return problem_.objective(x, obj_value); });
+  }
+  bool eval_grad_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number* grad_f) override {
+    return timed([&] { return problem_.gradient(x, grad_f); });
+  }
+  bool eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index,
+              Ipopt::Number* g) override {
+    return timed([&] { return problem_.constraints(x, g); });
+  }
+  bool eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Index,
+                  Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) override {
+    if (values == nullptr) {
+      copy_pattern(problem_.jacobian_pattern(), iRow, jCol);
+      return true;
+    }
+    return timed([&] { return problem_.jacobian(x, values); });
+  }
+  bool eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number obj_factor,
+              Ipopt::Index, const Ipopt::Number* lambda, bool, Ipopt::Index,
+              Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) override {
+    if (values == nullptr) {
+      copy_pattern(problem_.hessian_pattern(), iRow, jCol);
+      return true;
+    }
+    return timed([&] { return problem_.hessian(x, obj_factor, lambda, values); });
+  }
+
+  bool intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index iter, Ipopt::Number obj_value,
+                             Ipopt::Number inf_pr, Ipopt::Number inf_du, Ipopt::Number mu,
+                             Ipopt::Number d_norm, Ipopt::Number, Ipopt::Number, Ipopt::Number,
+                             Ipopt::Index, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities*) override {
+    result_.primal_infeasibility = inf_pr;
+    result_.dual_infeasibility = inf_du;
+    if (!callback_) return true;
+    return guarded([&] {
+      IterationInfo info;
+      info.iteration = iter;
+      info.objective = obj_value;
+      info.primal_infeasibility = inf_pr;
+      info.dual_infeasibility = inf_du;
+      info.mu = mu;
+      info.step_norm = d_norm;
+      info.restoration = mode == Ipopt::RestorationPhaseMode;
+      const bool go_on = callback_(info);
+      if (!go_on) user_stopped_ = true;
+      return go_on;
+    });
+  }
+
+  void finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x,
+                         const Ipopt::Number* z_L, const Ipopt::Number* z_U, Ipopt::Index m,
+                         const Ipopt::Number* g, const Ipopt::Number* lambda,
+                         Ipopt::Number obj_value, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
+    result_.objective = obj_value;
+    result_.solution.x = Eigen::Map<const VectorXd>(x, n);
+    result_.solution.bound_lower_multipliers = Eigen::Map<const VectorXd>(z_L, n);
+    result_.solution.bound_upper_multipliers = Eigen::Map<const VectorXd>(z_U, n);
+    result_.solution.constraint_multipliers = Eigen::Map<const VectorXd>(lambda, m);
+    result_.constraints = Eigen::Map<const VectorXd>(g, m);
+  }
+
+  double evaluation_seconds() const { return evaluation_seconds_; }
+  const std::string& failure() const { return failure_; }
+  bool exception_caught() const { return exception_caught_; }
+  bool evaluation_failed() const { return evaluation_failed_; }
+  bool user_stopped() const { return user_stopped_; }
+
+ private:
+  static void copy_pattern(const SparsityPattern& pattern, Ipopt::Index* rows,
+                           Ipopt::Index* cols) {
+    for (std::size_t k = 0; k < pattern.size(); ++k) {
+      rows[k] = pattern[k].row;
+      cols[k] = pattern[k].col;
+    }
+  }
+
+  template <class F>
+  bool guarded(F&& f) {
+    try {
+      return f();
+    } catch (const std::exception& e) {
+      failure_ = e.what();
+    } catch (...) {
+      failure_ = "unknown exception";
+    }
+    exception_caught_ = true;
+    return false;
+  }
+
+  template <class F>
+  bool timed(F&& f) {
+    const auto start = Clock::now();
+    const bool ok = guarded(f);
+    evaluation_seconds_ += seconds_since(start);
+    if (!ok && !exception_caught_) {
+      evaluation_failed_ = true;
+      failure_ = problem_.last_error();
+    }
+    return ok;
+  }
+
+  Problem& problem_;
+  const StartPoint& start_;
+  const IterationCallback& callback_;
+  bool use_scaling_;
+  SolveResult& result_;
+  double evaluation_seconds_ = 0.0;
+  std::string failure_;
+  bool exception_caught_ = false;
+  bool evaluation_failed_ = false;
+  bool user_stopped_ = false;
+};
+
+SolveStatus map_status(Ipopt::ApplicationReturnStatus status) {
+  switch (status) {
+    case Ipopt::Solve_Succeeded:
+      return SolveStatus::kSolved;
+    case Ipopt::Solved_To_Acceptable_Level:
+    case Ipopt::Feasible_Point_Found:
+      return SolveStatus::kSolvedAcceptable;
+    case Ipopt::Infeasible_Problem_Detected:
+      return SolveStatus::kInfeasible;
+    case Ipopt::Search_Direction_Becomes_Too_Small:
+    case Ipopt::Error_In_Step_Computation:
+      return SolveStatus::kStepFailed;
+    case Ipopt::Diverging_Iterates:
+      return SolveStatus::kDiverging;
+    case Ipopt::User_Requested_Stop:
+      return SolveStatus::kUserStop;
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return SolveStatus::kMaxIterations;
+    case Ipopt::Restoration_Failed:
+      return SolveStatus::kRestorationFailed;
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return SolveStatus::kMaxTime;
+    case Ipopt::Not_Enough_Degrees_Of_Freedom:
+      return SolveStatus::kTooFewDegreesOfFreedom;
+    case Ipopt::Invalid_Number_Detected:
+      return SolveStatus::kEvaluationError;
+    default:
+      return SolveStatus::kSolverError;
+  }
+}
+
+class OptionSetter {
+ public:
+  explicit OptionSetter(Ipopt::OptionsList& list) : list_(list) {}
+  void operator()(const std::string& name, int value) const {
+    check(list_.SetIntegerValue(name, value), name, std::to_string(value));
+  }
+  void operator()(const std::string& name, double value) const {
+    check(list_.SetNumericValue(name, value), name, std::to_string(value));
+  }
+  void operator()(const std::string& name, const std::string& value) const {
+    check(list_.SetStringValue(name, value), name, value);
+  }
+  void operator()(const std::string& name, const char* value) const {
+    (*this)(name, std::string(value));
+  }
+
+ private:
+  static void check(bool ok, const std::string& name, const std::string& value) {
+    if (!ok) {
+      throw InputError("Ipopt rejected option '" + name + "' = '" + value +
+                       "' (unknown name, wrong type, or value out of range)");
+    }
+  }
+  Ipopt::OptionsList& list_;
+};
+
+}  // namespace
+
+IpoptSolver::IpoptSolver(SolverOptions options) : options_(std::move(options)) {}
+
+SolveResult IpoptSolver::solve(Problem& problem, const StartPoint& start) const {
+  const int n = problem.num_variables();
+  if (start.x.size() != n) {
+    throw InputError("start point has " + std::to_string(start.x.size()) +
+                     " values; the problem has " + std::to_string(n) + " variables");
+  }
+  const bool warm = start.has_multipliers();
+  if (warm && (start.bound_lower_multipliers.size() != n ||
+               start.bound_upper_multipliers.size() != n ||
+               start.constraint_multipliers.size() != problem.num_constraints())) {
+    throw InputError("warm-start multipliers do not match the problem's size");
+  }
+
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  const OptionSetter set(*app->Options());
+  set("print_level", 0);
+  set("sb", "yes");
+  set("linear_solver", "mumps");
+  set("tol", options_.tolerance);
+  set("constr_viol_tol", options_.constraint_tolerance);
+  set("max_iter", options_.max_iterations);
+  set("max_cpu_time", options_.max_cpu_seconds);
+  set("hessian_approximation", options_.exact_hessian ? "exact" : "limited-memory");
+  set("nlp_scaling_method", options_.user_scaling ? "user-scaling" : "gradient-based");
+  if (warm) {
+    set("warm_start_init_point", "yes");
+    set("warm_start_bound_push", 1e-9);
+    set("warm_start_bound_frac", 1e-9);
+    set("warm_start_slack_bound_push", 1e-9);
+    set("warm_start_slack_bound_frac", 1e-9);
+    set("warm_start_mult_bound_push", 1e-9);
+    set("mu_init", 1e-6);
+  }
+  for (const auto& [name, value] : options_.ipopt) {
+    std::visit([&, &name = name](const auto& v) { set(name, v); }, value);
+  }
+  if (app->Initialize("") != Ipopt::Solve_Succeeded) {
+    throw InputError("Ipopt failed to initialise with the given options");
+  }
+
+  SolveResult result;
+  Ipopt::SmartPtr<TnlpAdapter> tnlp =
+      new TnlpAdapter(problem, start, callback_, options_.user_scaling, result);
+  const auto t0 = Clock::now();
+  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(tnlp);
+  result.wall_seconds = seconds_since(t0);
+  result.evaluation_seconds = tnlp->evaluation_seconds();
+  result.solver_seconds = result.wall_seconds - result.evaluation_seconds;
+  result.status = map_status(status);
+  if (Ipopt::IsValid(app->Statistics())) {
+    result.iterations = app->Statistics()->IterationCount();
+  }
+  if (tnlp->exception_caught()) {
+    result.status = SolveStatus::kSolverError;
+    result.message = "a callback failed: " + tnlp->failure();
+  } else if (tnlp->evaluation_failed() && !succeeded(result.status)) {
+    result.status = SolveStatus::kEvaluationError;
+    result.message = tnlp->failure();
+  } else if (tnlp->user_stopped()) {
+    result.status = SolveStatus::kUserStop;
+    result.message = "stopped by the iteration callback";
+  } else {
+    result.message = to_string(result.status);
+  }
+  if (result.solution.x.size() != n) result.solution.x = start.x;
+  return result;
+}
+
+}  // namespace dcol::nlp

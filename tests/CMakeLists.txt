@@ -1,0 +1,10 @@
+include(GoogleTest)
+
+# One test executable per component: tests/test_<name>.cpp.
+function(dcol_add_test name)
+  add_executable(test_${name} test_${name}.cpp ${ARGN})
+  target_link_libraries(test_${name} PRIVATE dcol dcol_warnings GTest::gtest_main GTest::gmock)
+  gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+dcol_add_test(ad)

@@ -3,6 +3,12 @@ configure_file(${PROJECT_SOURCE_DIR}/cmake/version.hpp.in
 
 add_library(dcol SHARED
   nlp/ipopt_solver.cpp
+  ocp/phase.cpp
+  ocp/problem.cpp
+  transcription/mesh.cpp
+  transcription/transcription.cpp
+  solution/trajectory.cpp
+  solve.cpp
 )
 add_library(dcol::dcol ALIAS dcol)
 target_include_directories(dcol PUBLIC

@@ -8,3 +8,5 @@ function(dcol_add_test name)
 endfunction()
 
 dcol_add_test(ad)
+dcol_add_test(transcription)
+dcol_add_test(validation)

@@ -78,6 +78,8 @@ class VectorFunction {
   explicit VectorFunction(std::shared_ptr<const FunctionImpl> impl) : impl_(std::move(impl)) {}
 
   bool valid() const { return impl_ != nullptr; }
+  // Two VectorFunctions are the same function when they share their implementation.
+  bool same_as(const VectorFunction& other) const { return impl_ == other.impl_; }
   const std::string& name() const { return impl_->name(); }
   int num_inputs() const { return impl_->num_inputs(); }
   int num_outputs() const { return impl_->num_outputs(); }

@@ -1,0 +1,43 @@
+// Solving an optimal control problem: transcribe, start, run Ipopt, rebuild the trajectories.
+//
+//   dcol::SolveOptions options;
+//   options.grid = {dcol::transcription::Scheme::kHermiteSimpsonSeparated,
+//                   dcol::transcription::Mesh::uniform(50)};
+//   dcol::solution::Solution s = dcol::solve(problem, options);
+//
+// A solve that does not converge returns its status; bad input throws InputError.
+#pragma once
+
+#include <vector>
+
+#include "dcol/nlp/solver.hpp"
+#include "dcol/ocp/problem.hpp"
+#include "dcol/solution/solution.hpp"
+#include "dcol/transcription/transcription.hpp"
+
+namespace dcol {
+
+struct SolveOptions {
+  transcription::PhaseGrid grid;               // used for every phase unless `grids` is given
+  std::vector<transcription::PhaseGrid> grids;  // one per phase
+  nlp::SolverOptions solver;
+  nlp::IterationCallback callback;
+};
+
+// Solves from the problem's own guesses.
+solution::Solution solve(const ocp::Problem& problem, const SolveOptions& options);
+// Solves starting from a previous solution's trajectories interpolated onto the new meshes; when
+// the previous solution has the same layout its multipliers warm-start the solver too.
+solution::Solution solve(const ocp::Problem& problem, const SolveOptions& options,
+                         const solution::Solution& start);
+
+// The pieces, for callers that manage transcriptions themselves.
+std::vector<transcription::PhaseGrid> grids_for(const ocp::Problem& problem,
+                                                const SolveOptions& options);
+// The NLP vector that samples `start`'s trajectories (and parameters) on `nlp`'s meshes.
+VectorXd interpolate_start(const transcription::Transcription& nlp,
+                           const solution::Solution& start);
+solution::Solution extract_solution(const transcription::Transcription& nlp,
+                                    const nlp::SolveResult& result);
+
+}  // namespace dcol

@@ -1,0 +1,167 @@
+#include "dcol/solve.hpp"
+
+#include <chrono>
+
+#include "dcol/core/error.hpp"
+
+namespace dcol {
+
+using transcription::Scheme;
+using transcription::Transcription;
+
+std::vector<transcription::PhaseGrid> grids_for(const ocp::Problem& problem,
+                                                const SolveOptions& options) {
+  if (options.grids.empty()) {
+    return std::vector<transcription::PhaseGrid>(problem.num_phases(), options.grid);
+  }
+  if (static_cast<int>(options.grids.size()) != problem.num_phases()) {
+    throw InputError("got " + std::to_string(options.grids.size()) + " grids for " +
+                     std::to_string(problem.num_phases()) + " phases");
+  }
+  return options.grids;
+}
+
+solution::Solution extract_solution(const Transcription& nlp, const nlp::SolveResult& result) {
+  const transcription::Layout& layout = nlp.layout();
+  const ocp::Problem& problem = nlp.problem();
+  const VectorXd& x = result.solution.x;
+  solution::Solution s;
+  s.status = result.status;
+  s.message = result.message;
+  s.objective = result.objective;
+  s.iterations = result.iterations;
+  s.wall_seconds = result.wall_seconds;
+  s.evaluation_seconds = result.evaluation_seconds;
+  s.primal_infeasibility = result.primal_infeasibility;
+  s.nlp = result.solution;
+  s.parameters = x.segment(layout.parameter, layout.num_parameters);
+  for (const auto& p : problem.parameters()) s.parameter_names.push_back(p.name);
+  for (int ph = 0; ph < problem.num_phases(); ++ph) {
+    const transcription::PhaseLayout& pl = layout.phases[ph];
+    const ocp::Phase& phase = problem.phase(ph);
+    solution::PhaseTrajectory t;
+    t.name = phase.name();
+    t.scheme = pl.scheme;
+    t.mesh = pl.mesh;
+    t.t0 = pl.t0 >= 0 ? x[pl.t0] : pl.t0_fixed;
+    t.tf = pl.tf >= 0 ? x[pl.tf] : pl.tf_fixed;
+    t.state_names = phase.state_names();
+    t.control_names = phase.control_names();
+    const int nx = pl.num_states, nu = pl.num_controls, n = pl.mesh.intervals();
+    t.states.resize(nx, n + 1);
+    t.controls.resize(nu, n + 1);
+    t.derivatives.resize(nx, n + 1);
+    for (int k = 0; k <= n; ++k) {
+      t.states.col(k) = x.segment(pl.node[k], nx);
+      t.controls.col(k) = x.segment(pl.node[k] + nx, nu);
+      nlp.eval_dynamics(ph, x.data() + pl.node[k], x.data() + pl.node[k] + nx, s.parameters.data(),
+                        t.time_of(pl.mesh.node(k)), t.derivatives.col(k).data());
+    }
+    if (pl.scheme != Scheme::kTrapezoidal) {
+      t.mid_states.resize(nx, n);
+      t.mid_controls.resize(nu, n);
+      for (int k = 0; k < n; ++k) {
+        if (pl.scheme == Scheme::kHermiteSimpsonSeparated) {
+          t.mid_states.col(k) = x.segment(pl.midpoint[k], nx);
+          t.mid_controls.col(k) = x.segment(pl.midpoint[k] + nx, nu);
+        } else {
+          const double h = (t.tf - t.t0) * pl.mesh.width(k);
+          t.mid_states.col(k) = 0.5 * (t.states.col(k) + t.states.col(k + 1)) +
+                                h / 8.0 * (t.derivatives.col(k) - t.derivatives.col(k + 1));
+          t.mid_controls.col(k) = 0.5 * (t.controls.col(k) + t.controls.col(k + 1));
+        }
+      }
+    }
+    s.phases.push_back(std::move(t));
+  }
+  return s;
+}
+
+VectorXd interpolate_start(const Transcription& nlp, const solution::Solution& start) {
+  const transcription::Layout& layout = nlp.layout();
+  if (static_cast<int>(start.phases.size()) != static_cast<int>(layout.phases.size())) {
+    throw InputError("the starting solution has " + std::to_string(start.phases.size()) +
+                     " phases; the problem has " + std::to_string(layout.phases.size()));
+  }
+  VectorXd x = nlp.initial_point();
+  VectorXd xl(x.size()), xu(x.size()), gl(nlp.num_constraints()), gu(nlp.num_constraints());
+  nlp.bounds(xl, xu, gl, gu);
+  for (std::size_t ph = 0; ph < layout.phases.size(); ++ph) {
+    const transcription::PhaseLayout& pl = layout.phases[ph];
+    const solution::PhaseTrajectory& from = start.phases[ph];
+    if (from.num_states() != pl.num_states || from.num_controls() != pl.num_controls) {
+      throw InputError("the starting solution's phase '" + from.name +
+                       "' has different state or control counts");
+    }
+    if (pl.t0 >= 0) x[pl.t0] = from.t0;
+    if (pl.tf >= 0) x[pl.tf] = from.tf;
+    // Sample by normalised time so that a start with other times still maps end to end.
+    auto fill = [&](int var, double tau) {
+      const double t_from = from.time_of(tau);
+      x.segment(var, pl.num_states) = from.state(t_from);
+      x.segment(var + pl.num_states, pl.num_controls) = from.control(t_from);
+    };
+    for (int k = 0; k <= pl.mesh.intervals(); ++k) fill(pl.node[k], pl.mesh.node(k));
+    for (std::size_t k = 0; k < pl.midpoint.size(); ++k) {
+      fill(pl.midpoint[k], pl.mesh.midpoint(static_cast<int>(k)));
+    }
+  }
+  if (start.parameters.size() == layout.num_parameters) {
+    x.segment(layout.parameter, layout.num_parameters) = start.parameters;
+  }
+  return x.cwiseMax(xl).cwiseMin(xu);
+}
+
+namespace {
+
+solution::Solution run(Transcription& nlp, const SolveOptions& options,
+                       const nlp::StartPoint& start, double setup_seconds) {
+  nlp::IpoptSolver solver(options.solver);
+  if (options.callback) solver.set_callback(options.callback);
+  const nlp::SolveResult result = solver.solve(nlp, start);
+  solution::Solution s = extract_solution(nlp, result);
+  s.setup_seconds = setup_seconds;
+  return s;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+solution::Solution solve(const ocp::Problem& problem, const SolveOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Transcription nlp(problem, grids_for(problem, options));
+  nlp::StartPoint start;
+  start.x = nlp.initial_point();
+  return run(nlp, options, start, seconds_since(t0));
+}
+
+solution::Solution solve(const ocp::Problem& problem, const SolveOptions& options,
+                         const solution::Solution& previous) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Transcription nlp(problem, grids_for(problem, options));
+  nlp::StartPoint start;
+  const bool same_layout = previous.nlp.x.size() == nlp.num_variables() &&
+                           previous.nlp.constraint_multipliers.size() == nlp.num_constraints() &&
+                           [&] {
+                             for (std::size_t ph = 0; ph < previous.phases.size(); ++ph) {
+                               const auto& a = previous.phases[ph].mesh.nodes();
+                               const auto& b = nlp.layout().phases[ph].mesh.nodes();
+                               if (a.size() != b.size() || a != b ||
+                                   previous.phases[ph].scheme != nlp.layout().phases[ph].scheme) {
+                                 return false;
+                               }
+                             }
+                             return previous.phases.size() == nlp.layout().phases.size();
+                           }();
+  if (same_layout) {
+    start = previous.nlp;
+  } else {
+    start.x = interpolate_start(nlp, previous);
+  }
+  return run(nlp, options, start, seconds_since(t0));
+}
+
+}  // namespace dcol

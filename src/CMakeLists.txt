@@ -8,7 +8,10 @@ add_library(dcol SHARED
   transcription/mesh.cpp
   transcription/transcription.cpp
   solution/trajectory.cpp
+  solution/writers.cpp
+  io/json_writer.cpp
   solve.cpp
+  io/expression.cpp
 )
 add_library(dcol::dcol ALIAS dcol)
 target_include_directories(dcol PUBLIC
@@ -18,6 +21,6 @@ target_include_directories(dcol PUBLIC
 target_compile_features(dcol PUBLIC cxx_std_17)
 target_link_libraries(dcol
   PUBLIC Eigen3::Eigen
-  PRIVATE dcol_warnings PkgConfig::IPOPT)
+  PRIVATE dcol_warnings PkgConfig::IPOPT yaml-cpp)
 install(FILES ${PROJECT_BINARY_DIR}/include/dcol/core/version.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/dcol/core)

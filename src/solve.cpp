@@ -1,6 +1,7 @@
 #include "dcol/solve.hpp"
 
 #include <chrono>
+#include <cmath>
 
 #include "dcol/core/error.hpp"
 
@@ -54,8 +55,14 @@ solution::Solution extract_solution(const Transcription& nlp, const nlp::SolveRe
     for (int k = 0; k <= n; ++k) {
       t.states.col(k) = x.segment(pl.node[k], nx);
       t.controls.col(k) = x.segment(pl.node[k] + nx, nu);
-      nlp.eval_dynamics(ph, x.data() + pl.node[k], x.data() + pl.node[k] + nx, s.parameters.data(),
-                        t.time_of(pl.mesh.node(k)), t.derivatives.col(k).data());
+      try {
+        nlp.eval_dynamics(ph, x.data() + pl.node[k], x.data() + pl.node[k] + nx,
+                          s.parameters.data(), t.time_of(pl.mesh.node(k)),
+                          t.derivatives.col(k).data());
+      } catch (const std::exception&) {
+        // The solve's status already says what went wrong; the interpolant shows NaN there.
+        t.derivatives.col(k).setConstant(std::nan(""));
+      }
     }
     if (pl.scheme != Scheme::kTrapezoidal) {
       t.mid_states.resize(nx, n);

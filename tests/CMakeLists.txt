@@ -10,3 +10,11 @@ endfunction()
 dcol_add_test(ad)
 dcol_add_test(transcription)
 dcol_add_test(validation)
+dcol_add_test(nlp)
+dcol_add_test(solution)
+dcol_add_test(expression)
+
+# The exported CMake package, used by a downstream project.
+add_test(NAME package_downstream
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/run.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(package_downstream PROPERTIES TIMEOUT 600)

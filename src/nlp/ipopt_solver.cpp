@@ -302,7 +302,8 @@ SolveResult IpoptSolver::solve(Problem& problem, const StartPoint& start) const 
     throw InputError("warm-start multipliers do not match the problem's size");
   }
 
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  // No console journal: the library never prints; progress goes through the callback.
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
   const OptionSetter set(*app->Options());
   set("print_level", 0);
   set("sb", "yes");

@@ -807,22 +807,18 @@ void Transcription::Impl::bounds(Eigen::Ref<VectorXd> xl, Eigen::Ref<VectorXd> x
   gu = g_upper;
 }
 
-// Runs the Jacobian and Hessian assembly once in recording mode at the initial point. Values do
-// not matter there; only the sequence of additions, which depends on structure alone.
+// Runs the Jacobian and Hessian assembly once in recording mode. No user function is called:
+// the sequence of additions depends on structure alone, never on values.
 void Transcription::Impl::record_patterns() {
   const VectorXd v = initial_point();
-  jac_scatter.start_recording();
   std::vector<double> values(1);
-  last_error.clear();
-  ensure_jacobians(v.data());  // a failure here only means NaN values; the structure is kept
-  jacobians_valid_ = true;
+  jac_scatter.start_recording();
   jacobian(v.data(), values.data());
   jac_scatter.finish_recording();
   hess_scatter.start_recording();
-  const VectorXd lambda = VectorXd::Ones(layout.num_constraints);
-  hessian(v.data(), 1.0, lambda.data(), values.data());
+  const VectorXd lambda = VectorXd::Zero(layout.num_constraints);
+  hessian(v.data(), 0.0, lambda.data(), values.data());
   hess_scatter.finish_recording();
-  values_valid_ = jacobians_valid_ = false;
 }
 
 void Transcription::Impl::compute_scaling() {
@@ -889,8 +885,17 @@ void Transcription::Impl::compute_scaling() {
   if (problem.objective_scale() > 0) {
     objective_scale = problem.objective_scale();
   } else {
+    // The objective's size at the guess; a guess where it cannot be evaluated gives 1.
     double f0 = 0.0;
-    objective_scale = objective(v0.data(), f0) ? 1.0 / std::max(1.0, std::abs(f0)) : 1.0;
+    bool ok = false;
+    try {
+      ok = objective(v0.data(), f0);
+    } catch (const std::exception&) {
+      ok = false;
+    }
+    objective_scale = ok ? 1.0 / std::max(1.0, std::abs(f0)) : 1.0;
+    values_valid_ = jacobians_valid_ = false;
+    cached_x_.setConstant(std::nan(""));
   }
 }
 
@@ -1149,6 +1154,7 @@ void Transcription::Impl::add_gradient(const Instance& inst, double scale, doubl
 }
 
 void Transcription::Impl::eval_hessian_into(const Instance& inst, const double* weights) {
+  if (hess_scatter.recording()) return;
   inst.fn(*this).hessian(functions[inst.function].ws, z_.data() + inst.z, weights,
                          hess_buffer_.data());
 }

@@ -221,18 +221,32 @@ class AdFunction final : public FunctionImpl {
     f_(zin, zout);
   }
 
+  // Traces at several nominal points and unites the patterns. A point where the function throws
+  // (outside its domain, say) is skipped; at least one must succeed.
   void trace() {
     const int n = num_inputs_, m = num_outputs_;
     std::vector<Dependencies> output_deps(m);
     std::vector<Dependencies> hessian_rows(n);
     std::vector<Tracer> in(n), out(m);
-    for (int trial = 0; trial < 3; ++trial) {
+    int traced = 0;
+    std::string failure;
+    for (int trial = 0; trial < 8 && traced < 3; ++trial) {
       HessianRecorder recorder(n);
       for (int i = 0; i < n; ++i) in[i] = Tracer(nominal_value(trial, i), i);
       std::fill(out.begin(), out.end(), Tracer());
-      call<Tracer>(in.data(), out.data());
+      try {
+        call<Tracer>(in.data(), out.data());
+      } catch (const std::exception& e) {
+        failure = e.what();
+        continue;
+      }
+      ++traced;
       for (int i = 0; i < m; ++i) output_deps[i] |= out[i].deps;
       for (int i = 0; i < n; ++i) hessian_rows[i] |= recorder.rows()[i];
+    }
+    if (traced == 0) {
+      throw InputError("function '" + name_ + "' threw at every point where its sparsity was " +
+                       "traced: " + failure);
     }
     for (int i = 0; i < m; ++i) {
       for (int j = 0; j < n; ++j) {

@@ -1,0 +1,127 @@
+// Trajectories rebuilt with each scheme's interpolant, and the CSV and JSON writers.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "dcol/core/error.hpp"
+#include "dcol/models/validation.hpp"
+#include "dcol/solution/writers.hpp"
+#include "dcol/solve.hpp"
+
+namespace {
+
+using dcol::VectorXd;
+using dcol::transcription::Mesh;
+using dcol::transcription::Scheme;
+
+dcol::solution::Solution solved(Scheme scheme) {
+  dcol::SolveOptions o;
+  VectorXd nodes(7);
+  nodes << 0.0, 0.05, 0.2, 0.45, 0.5, 0.8, 1.0;
+  o.grid = {scheme, Mesh(nodes)};
+  auto s = dcol::solve(dcol::models::brachistochrone(), o);
+  EXPECT_TRUE(s.succeeded()) << s.message;
+  return s;
+}
+
+TEST(Trajectory, InterpolantsMatchNodesMidpointsAndRates) {
+  for (Scheme scheme : {Scheme::kTrapezoidal, Scheme::kHermiteSimpsonSeparated,
+                        Scheme::kHermiteSimpsonCompressed}) {
+    SCOPED_TRACE(dcol::transcription::to_string(scheme));
+    const auto s = solved(scheme);
+    const auto& p = s.phases[0];
+    const VectorXd t = p.node_times();
+    // Nodes match up to the defects' tolerance (the trapezoidal quadratic ends at x_k+1 only
+    // where the defect vanishes).
+    for (int k = 0; k < t.size(); ++k) {
+      EXPECT_LT((p.state(t[k]) - p.states.col(k)).norm(), 1e-9);
+      EXPECT_LT((p.control(t[k]) - p.controls.col(k)).norm(), 1e-12);
+      // The interpolant's slope at a node is the dynamics there (both ends of each interval).
+      const double eps = 1e-9 * (p.tf - p.t0);
+      if (k + 1 < t.size()) {
+        EXPECT_LT((p.state_rate(t[k] + eps) - p.derivatives.col(k)).norm(), 1e-6);
+      }
+      if (k > 0) {
+        EXPECT_LT((p.state_rate(t[k] - eps) - p.derivatives.col(k)).norm(), 1e-6);
+      }
+    }
+    if (scheme != Scheme::kTrapezoidal) {
+      // The cubic passes through the midpoint state (an equality of the separated scheme, the
+      // definition of the compressed one).
+      for (int k = 0; k + 1 < t.size(); ++k) {
+        const double tm = 0.5 * (t[k] + t[k + 1]);
+        EXPECT_LT((p.state(tm) - p.mid_states.col(k)).norm(), 1e-7);
+        EXPECT_LT((p.control(tm) - p.mid_controls.col(k)).norm(), 1e-12);
+      }
+    }
+    // Queries outside the phase clamp to its ends.
+    EXPECT_LT((p.state(p.t0 - 1.0) - p.states.col(0)).norm(), 1e-12);
+    EXPECT_LT((p.state(p.tf + 1.0) - p.states.col(t.size() - 1)).norm(), 1e-9);
+  }
+}
+
+TEST(Writers, CsvHasNamedColumnsAndOneRowPerTime) {
+  const auto s = solved(Scheme::kHermiteSimpsonSeparated);
+  std::ostringstream out;
+  const VectorXd times = dcol::solution::dense_times(s.phases[0], 4);
+  dcol::solution::write_csv(out, s.phases[0], times);
+  std::istringstream in(out.str());
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "t,x,y,v,theta");
+  int rows = 0;
+  std::string line;
+  while (std::getline(in, line)) ++rows;
+  EXPECT_EQ(rows, times.size());
+  EXPECT_EQ(times.size(), 6 * 4 + 1);
+}
+
+TEST(Writers, JsonRoundTripsAndCanStartAnotherSolve) {
+  for (Scheme scheme : {Scheme::kTrapezoidal, Scheme::kHermiteSimpsonSeparated,
+                        Scheme::kHermiteSimpsonCompressed}) {
+    const auto s = solved(scheme);
+    const std::string path = ::testing::TempDir() + "/dcol_result.json";
+    {
+      std::ofstream f(path);
+      dcol::solution::write_json(f, s);
+    }
+    const auto r = dcol::solution::read_json(path);
+    ASSERT_EQ(r.phases.size(), 1u);
+    EXPECT_DOUBLE_EQ(r.objective, s.objective);
+    EXPECT_DOUBLE_EQ(r.phases[0].tf, s.phases[0].tf);
+    for (double f : {0.1, 0.33, 0.77}) {
+      const double t = f * s.phases[0].tf;
+      EXPECT_LT((r.phases[0].state(t) - s.phases[0].state(t)).norm(), 1e-14);
+      EXPECT_LT((r.phases[0].control(t) - s.phases[0].control(t)).norm(), 1e-14);
+    }
+    // Restart on a finer mesh from the saved result.
+    dcol::SolveOptions o;
+    o.grid = {Scheme::kHermiteSimpsonSeparated, Mesh::uniform(30)};
+    const auto again = dcol::solve(dcol::models::brachistochrone(), o, r);
+    EXPECT_TRUE(again.succeeded());
+    EXPECT_NEAR(again.objective, dcol::models::BrachistochroneOptimum{}.final_time(), 1e-7);
+    std::remove(path.c_str());
+  }
+}
+
+TEST(Writers, MalformedResultFilesNameTheProblem) {
+  const std::string path = ::testing::TempDir() + "/dcol_bad.json";
+  {
+    std::ofstream f(path);
+    f << "{\"message\": \"x\", \"objective\": 1, \"iterations\": 2, \"succeeded\": true,\n"
+         " \"parameter_names\": [], \"parameters\": [], \"phases\": [{\"name\": \"a\"}]}\n";
+  }
+  try {
+    dcol::solution::read_json(path);
+    FAIL() << "expected an InputError";
+  } catch (const dcol::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("missing key 'scheme'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(path + ":2:"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(dcol::solution::read_json(path + ".missing"), dcol::InputError);
+  std::remove(path.c_str());
+}
+
+}  // namespace

@@ -1,0 +1,6 @@
+add_executable(end_to_end end_to_end.cpp)
+target_link_libraries(end_to_end PRIVATE dcol dcol_warnings)
+add_executable(bench_transcription bench_transcription.cpp)
+target_link_libraries(bench_transcription PRIVATE dcol dcol_warnings benchmark::benchmark)
+add_executable(bench_seed bench_seed.cpp)
+target_link_libraries(bench_seed PRIVATE dcol dcol_warnings benchmark::benchmark_main)

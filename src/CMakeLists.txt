@@ -3,14 +3,28 @@ configure_file(${PROJECT_SOURCE_DIR}/cmake/version.hpp.in
 
 add_library(dcol SHARED
   nlp/ipopt_solver.cpp
+  seed/axis_return.cpp
+  seed/circle.cpp
+  seed/clearance.cpp
+  seed/constrained_return.cpp
+  seed/inertia_transform.cpp
+  seed/obstacle_shadow.cpp
+  seed/pseudo_return.cpp
+  seed/return_family.cpp
+  seed/trajectory.cpp
   ocp/phase.cpp
   ocp/problem.cpp
   transcription/mesh.cpp
   transcription/transcription.cpp
   solution/trajectory.cpp
+  solution/adjoints.cpp
+  solution/simulation.cpp
+  ocp/evaluator.cpp
   solution/writers.cpp
   io/json_writer.cpp
   solve.cpp
+  refine/error_estimates.cpp
+  refine/refinement.cpp
   io/expression.cpp
 )
 add_library(dcol::dcol ALIAS dcol)
@@ -21,6 +35,6 @@ target_include_directories(dcol PUBLIC
 target_compile_features(dcol PUBLIC cxx_std_17)
 target_link_libraries(dcol
   PUBLIC Eigen3::Eigen
-  PRIVATE dcol_warnings PkgConfig::IPOPT yaml-cpp)
+  PRIVATE dcol_warnings PkgConfig::IPOPT yaml-cpp Boost::headers)
 install(FILES ${PROJECT_BINARY_DIR}/include/dcol/core/version.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/dcol/core)

@@ -1,9 +1,12 @@
 #include "dcol/solve.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
 #include "dcol/core/error.hpp"
+#include "dcol/solution/adjoints.hpp"
+#include "dcol/solution/simulation.hpp"
 
 namespace dcol {
 
@@ -81,7 +84,98 @@ solution::Solution extract_solution(const Transcription& nlp, const nlp::SolveRe
     }
     s.phases.push_back(std::move(t));
   }
+  solution::estimate_adjoints(nlp, result.solution, s.parameters, s.phases);
+  const nlp::StartPoint& m = result.solution;
+  if (m.constraint_multipliers.size() == nlp.num_constraints()) {
+    s.linkage_multipliers = m.constraint_multipliers.segment(layout.linkage_row, layout.linkage_rows);
+    for (const auto& pl : layout.phases) {
+      Eigen::Vector4d z = Eigen::Vector4d::Zero();
+      if (pl.t0 >= 0) z.head<2>() << m.bound_lower_multipliers[pl.t0], m.bound_upper_multipliers[pl.t0];
+      if (pl.tf >= 0) z.tail<2>() << m.bound_lower_multipliers[pl.tf], m.bound_upper_multipliers[pl.tf];
+      s.time_bound_multipliers.push_back(z);
+    }
+    s.parameter_lower_multipliers = m.bound_lower_multipliers.segment(layout.parameter, layout.num_parameters);
+    s.parameter_upper_multipliers = m.bound_upper_multipliers.segment(layout.parameter, layout.num_parameters);
+  }
   return s;
+}
+
+nlp::StartPoint warm_start(const Transcription& nlp, const solution::Solution& previous) {
+  nlp::StartPoint start;
+  start.x = interpolate_start(nlp, previous);
+  const transcription::Layout& layout = nlp.layout();
+  bool complete = previous.linkage_multipliers.size() == layout.linkage_rows &&
+                  previous.time_bound_multipliers.size() == layout.phases.size();
+  for (const auto& p : previous.phases) complete = complete && p.costates.cols() > 0;
+  if (!complete) return start;
+  const int n = nlp.num_variables();
+  start.bound_lower_multipliers = VectorXd::Zero(n);
+  start.bound_upper_multipliers = VectorXd::Zero(n);
+  start.constraint_multipliers = VectorXd::Zero(nlp.num_constraints());
+  VectorXd& lam = start.constraint_multipliers;
+  for (std::size_t ph = 0; ph < layout.phases.size(); ++ph) {
+    const transcription::PhaseLayout& pl = layout.phases[ph];
+    const solution::PhaseTrajectory& from = previous.phases[ph];
+    const int nx = pl.num_states, nu = pl.num_controls, intervals = pl.mesh.intervals();
+    const double T = (pl.tf >= 0 ? start.x[pl.tf] : pl.tf_fixed) -
+                     (pl.t0 >= 0 ? start.x[pl.t0] : pl.t0_fixed);
+    // Linear interpolation of node data of the previous mesh at normalised time tau.
+    auto at = [&](const MatrixXd& nodes, double tau) -> VectorXd {
+      const int k = from.mesh.interval_of(tau);
+      const double s = std::clamp((tau - from.mesh.node(k)) / from.mesh.width(k), 0.0, 1.0);
+      return (1 - s) * nodes.col(k) + s * nodes.col(k + 1);
+    };
+    const int rows = pl.defect_rows_per_interval;
+    const bool separated = pl.scheme == Scheme::kHermiteSimpsonSeparated;
+    for (int k = 0; k < intervals; ++k) {
+      const double mid = pl.mesh.midpoint(k);
+      lam.segment(pl.defect_row + k * rows, nx) = -at(from.costates, mid);
+      if (separated && from.interpolation_density.cols() > 0) {
+        lam.segment(pl.defect_row + k * rows + nx, nx) =
+            from.interpolation_density.col(from.mesh.interval_of(mid)) * T * pl.mesh.width(k);
+      }
+    }
+    const int np_out = pl.path_rows_per_point;
+    auto set_point = [&](int var, int path_row, double tau, double weight) {
+      const double w = T * weight;
+      if (np_out > 0 && from.path_multipliers.rows() == np_out) {
+        lam.segment(path_row, np_out) = at(from.path_multipliers, tau) * w;
+      }
+      if (from.bound_lower_density.rows() == nx + nu) {
+        start.bound_lower_multipliers.segment(var, nx + nu) = at(from.bound_lower_density, tau) * w;
+        start.bound_upper_multipliers.segment(var, nx + nu) = at(from.bound_upper_density, tau) * w;
+      }
+    };
+    for (int k = 0; k <= intervals; ++k) {
+      set_point(pl.node[k], pl.path_row + k * np_out, pl.mesh.node(k),
+                solution::node_weight(pl, k));
+    }
+    for (int k = 0; k < static_cast<int>(pl.midpoint.size()); ++k) {
+      set_point(pl.midpoint[k], pl.path_row + (intervals + 1 + k) * np_out, pl.mesh.midpoint(k),
+                4.0 * pl.mesh.width(k) / 6.0);
+    }
+    const int boundary = pl.boundary_rows + (pl.duration_row >= 0);
+    if (from.boundary_multipliers.size() == boundary) {
+      lam.segment(pl.boundary_row, boundary) = from.boundary_multipliers;
+    }
+    const Eigen::Vector4d& z = previous.time_bound_multipliers[ph];
+    if (pl.t0 >= 0) {
+      start.bound_lower_multipliers[pl.t0] = z[0];
+      start.bound_upper_multipliers[pl.t0] = z[1];
+    }
+    if (pl.tf >= 0) {
+      start.bound_lower_multipliers[pl.tf] = z[2];
+      start.bound_upper_multipliers[pl.tf] = z[3];
+    }
+  }
+  lam.segment(layout.linkage_row, layout.linkage_rows) = previous.linkage_multipliers;
+  if (previous.parameter_lower_multipliers.size() == layout.num_parameters) {
+    start.bound_lower_multipliers.segment(layout.parameter, layout.num_parameters) =
+        previous.parameter_lower_multipliers;
+    start.bound_upper_multipliers.segment(layout.parameter, layout.num_parameters) =
+        previous.parameter_upper_multipliers;
+  }
+  return start;
 }
 
 VectorXd interpolate_start(const Transcription& nlp, const solution::Solution& start) {
@@ -128,6 +222,7 @@ solution::Solution run(Transcription& nlp, const SolveOptions& options,
   const nlp::SolveResult result = solver.solve(nlp, start);
   solution::Solution s = extract_solution(nlp, result);
   s.setup_seconds = setup_seconds;
+  if (options.verify_by_simulation) solution::verify_by_simulation(nlp.problem(), s);
   return s;
 }
 
@@ -165,6 +260,8 @@ solution::Solution solve(const ocp::Problem& problem, const SolveOptions& option
                            }();
   if (same_layout) {
     start = previous.nlp;
+  } else if (options.warm_start_multipliers) {
+    start = warm_start(nlp, previous);
   } else {
     start.x = interpolate_start(nlp, previous);
   }

@@ -8,10 +8,16 @@ function(dcol_add_test name)
 endfunction()
 
 dcol_add_test(ad)
+dcol_add_test(seed_return_function)
+dcol_add_test(seed_obstacles)
+dcol_add_test(integrator)
+target_link_libraries(test_integrator PRIVATE Boost::headers)
 dcol_add_test(transcription)
 dcol_add_test(validation)
 dcol_add_test(nlp)
 dcol_add_test(solution)
+dcol_add_test(adjoints)
+dcol_add_test(refinement)
 dcol_add_test(expression)
 
 # The exported CMake package, used by a downstream project.

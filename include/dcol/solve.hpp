@@ -22,6 +22,10 @@ struct SolveOptions {
   std::vector<transcription::PhaseGrid> grids;  // one per phase
   nlp::SolverOptions solver;
   nlp::IterationCallback callback;
+  // Starting from a previous solution on another mesh: carry its multipliers over too.
+  bool warm_start_multipliers = true;
+  // Re-integrate the dynamics with the solved controls and record the deviation (simulation.hpp).
+  bool verify_by_simulation = true;
 };
 
 // Solves from the problem's own guesses.
@@ -36,6 +40,10 @@ std::vector<transcription::PhaseGrid> grids_for(const ocp::Problem& problem,
                                                 const SolveOptions& options);
 // The NLP vector that samples `start`'s trajectories (and parameters) on `nlp`'s meshes.
 VectorXd interpolate_start(const transcription::Transcription& nlp,
+                           const solution::Solution& start);
+// The NLP start (primal values and, when `start` has them, multipliers mapped through their
+// densities in time) that continues `start` on `nlp`'s meshes.
+nlp::StartPoint warm_start(const transcription::Transcription& nlp,
                            const solution::Solution& start);
 solution::Solution extract_solution(const transcription::Transcription& nlp,
                                     const nlp::SolveResult& result);

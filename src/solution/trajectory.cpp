@@ -1,6 +1,7 @@
 #include "dcol/solution/trajectory.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace dcol::solution {
 
@@ -56,6 +57,20 @@ VectorXd PhaseTrajectory::control(double t) const {
     return (2 * s - 1) * (s - 1) * ua + 4 * s * (1 - s) * um + s * (2 * s - 1) * ub;
   }
   return (1 - s) * ua + s * ub;
+}
+
+VectorXd PhaseTrajectory::costate(double t) const {
+  if (costates.cols() == 0) return {};
+  double s = 0.0;
+  const int k = locate(t, s);
+  return (1 - s) * costates.col(k) + s * costates.col(k + 1);
+}
+
+double PhaseTrajectory::hamiltonian_at(double t) const {
+  if (hamiltonian.size() == 0) return std::nan("");
+  double s = 0.0;
+  const int k = locate(t, s);
+  return (1 - s) * hamiltonian[k] + s * hamiltonian[k + 1];
 }
 
 void PhaseTrajectory::sample(const VectorXd& times, MatrixXd& states_out,

@@ -10,6 +10,19 @@
 
 namespace dcol::solution {
 
+// The comparison of the collocated states with a re-integration of the dynamics (simulation.hpp).
+struct SimulationCheck {
+  bool done = false;
+  bool integrated = false;      // false: the integrator failed (message says why)
+  double max_deviation = 0.0;   // max over phases, states and sample times of |x_sim - x|
+  double max_relative = 0.0;    // the same, each state divided by 1 + its largest |x|
+  double final_deviation = 0.0; // max |x_sim(tf) - x(tf)| over the phases' ends
+  int phase = 0;
+  std::string state;            // where the largest deviation occurs
+  double time = 0.0;
+  std::string message;
+};
+
 struct Solution {
   nlp::SolveStatus status = nlp::SolveStatus::kSolverError;
   std::string message;
@@ -23,6 +36,11 @@ struct Solution {
   std::vector<std::string> parameter_names;
   VectorXd parameters;
   nlp::StartPoint nlp;  // the NLP's x and multipliers in the transcription's layout
+  SimulationCheck simulation;
+  VectorXd linkage_multipliers;
+  // Multipliers of the bounds on t0 and tf per phase and on the parameters (z_L - z_U).
+  std::vector<Eigen::Vector4d> time_bound_multipliers;  // (z_L t0, z_U t0, z_L tf, z_U tf)
+  VectorXd parameter_lower_multipliers, parameter_upper_multipliers;
 
   bool succeeded() const { return nlp::succeeded(status); }
 };

@@ -28,6 +28,17 @@ class PhaseTrajectory {
   MatrixXd derivatives;   // nx x (N + 1): f at the nodes
   MatrixXd mid_states;    // nx x N: Hermite-Simpson midpoint states (separated: variables)
   MatrixXd mid_controls;  // nu x N: separated: variables; compressed: node averages
+  // Estimates from the NLP's multipliers (adjoints.hpp); empty when there were none.
+  MatrixXd costates;          // nx x (N + 1): lambda at the nodes
+  VectorXd hamiltonian;       // N + 1: H = L + lambda^T f at the nodes
+  MatrixXd path_multipliers;  // (path outputs) x (N + 1): multiplier densities at the nodes
+  // Densities of the bound multipliers of (x, u) at the nodes (multiplier / (T w)), and of the
+  // separated scheme's interpolation-defect multipliers per interval (multiplier / h): what a
+  // warm start on another mesh needs.
+  MatrixXd bound_lower_density;  // (nx + nu) x (N + 1)
+  MatrixXd bound_upper_density;
+  MatrixXd interpolation_density;  // nx x N
+  VectorXd boundary_multipliers;   // the phase's boundary rows, then the duration row if any
 
   int num_states() const { return static_cast<int>(states.rows()); }
   int num_controls() const { return static_cast<int>(controls.rows()); }
@@ -40,6 +51,9 @@ class PhaseTrajectory {
   // The interpolant's time derivative (for defect estimates).
   VectorXd state_rate(double t) const;
   void sample(const VectorXd& times, MatrixXd& states_out, MatrixXd& controls_out) const;
+  // Linear between nodes; empty vectors without estimates.
+  VectorXd costate(double t) const;
+  double hamiltonian_at(double t) const;
 
  private:
   // Interval and local coordinate s in [0, 1] of time t.

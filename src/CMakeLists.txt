@@ -26,6 +26,7 @@ add_library(dcol SHARED
   refine/error_estimates.cpp
   refine/refinement.cpp
   io/expression.cpp
+  geometry/fcl_distance.cpp
 )
 add_library(dcol::dcol ALIAS dcol)
 target_include_directories(dcol PUBLIC
@@ -36,5 +37,7 @@ target_compile_features(dcol PUBLIC cxx_std_17)
 target_link_libraries(dcol
   PUBLIC Eigen3::Eigen
   PRIVATE dcol_warnings PkgConfig::IPOPT yaml-cpp Boost::headers)
+# FCL stays private: no public header includes it (geometry/fcl_distance.hpp is a pimpl).
+target_link_libraries(dcol PRIVATE fcl)
 install(FILES ${PROJECT_BINARY_DIR}/include/dcol/core/version.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/dcol/core)

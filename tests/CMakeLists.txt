@@ -19,6 +19,8 @@ dcol_add_test(solution)
 dcol_add_test(adjoints)
 dcol_add_test(refinement)
 dcol_add_test(expression)
+dcol_add_test(geometry)
+dcol_add_test(fcl_distance)
 
 # The exported CMake package, used by a downstream project.
 add_test(NAME package_downstream

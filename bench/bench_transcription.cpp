@@ -51,17 +51,23 @@ void BM_Setup(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK_CAPTURE(evaluate, hs_constraints, Scheme::kHermiteSimpsonSeparated, Kind::kConstraints)
-    ->Arg(50)->Arg(1000);
+    ->Arg(50)
+    ->Arg(1000);
 BENCHMARK_CAPTURE(evaluate, hs_jacobian, Scheme::kHermiteSimpsonSeparated, Kind::kJacobian)
-    ->Arg(50)->Arg(1000);
+    ->Arg(50)
+    ->Arg(1000);
 BENCHMARK_CAPTURE(evaluate, hs_hessian, Scheme::kHermiteSimpsonSeparated, Kind::kHessian)
-    ->Arg(50)->Arg(1000);
-BENCHMARK_CAPTURE(evaluate, compressed_jacobian, Scheme::kHermiteSimpsonCompressed,
-                  Kind::kJacobian)->Arg(50)->Arg(1000);
-BENCHMARK_CAPTURE(evaluate, compressed_hessian, Scheme::kHermiteSimpsonCompressed,
-                  Kind::kHessian)->Arg(50)->Arg(1000);
+    ->Arg(50)
+    ->Arg(1000);
+BENCHMARK_CAPTURE(evaluate, compressed_jacobian, Scheme::kHermiteSimpsonCompressed, Kind::kJacobian)
+    ->Arg(50)
+    ->Arg(1000);
+BENCHMARK_CAPTURE(evaluate, compressed_hessian, Scheme::kHermiteSimpsonCompressed, Kind::kHessian)
+    ->Arg(50)
+    ->Arg(1000);
 BENCHMARK_CAPTURE(evaluate, trapezoidal_hessian, Scheme::kTrapezoidal, Kind::kHessian)
-    ->Arg(50)->Arg(1000);
+    ->Arg(50)
+    ->Arg(1000);
 BENCHMARK(BM_Setup)->Arg(50)->Arg(1000);
 
 BENCHMARK_MAIN();

@@ -49,8 +49,9 @@ int main(int argc, char** argv) {
       {"two_phase_min_time", dcol::models::two_phase_min_time},
   };
   if (!json) {
-    std::printf("| problem | N | setup ms | solve ms | iter | objective | eval share | "
-                "g µs/call | J µs/call | H µs/call |\n|---|---|---|---|---|---|---|---|---|---|\n");
+    std::printf(
+        "| problem | N | setup ms | solve ms | iter | objective | eval share | "
+        "g µs/call | J µs/call | H µs/call |\n|---|---|---|---|---|---|---|---|---|---|\n");
   }
   for (const Problem& p : problems) {
     for (int n : {50, 200, 1000}) {
@@ -75,16 +76,18 @@ int main(int argc, char** argv) {
           per_call([&](const double* x) { nlp.hessian(x, 1.0, lambda.data(), hess.data()); }, a, b);
       const double total = setup + r.wall_seconds;
       if (json) {
-        std::printf("{\"problem\": \"%s\", \"N\": %d, \"status\": \"%s\", \"objective\": %.12g, "
-                    "\"iterations\": %d, \"setup_s\": %.6g, \"solve_s\": %.6g, \"eval_s\": %.6g}\n",
-                    p.name, n, dcol::nlp::to_string(r.status), r.objective, r.iterations, setup,
-                    r.wall_seconds, r.evaluation_seconds);
+        std::printf(
+            "{\"problem\": \"%s\", \"N\": %d, \"status\": \"%s\", \"objective\": %.12g, "
+            "\"iterations\": %d, \"setup_s\": %.6g, \"solve_s\": %.6g, \"eval_s\": %.6g}\n",
+            p.name, n, dcol::nlp::to_string(r.status), r.objective, r.iterations, setup,
+            r.wall_seconds, r.evaluation_seconds);
       } else {
-        std::printf("| %s | %d | %.2f | %.1f | %d | %.9g | %.0f %% (setup %.1f %%) | %.1f | %.1f | "
-                    "%.1f |\n",
-                    p.name, n, 1e3 * setup, 1e3 * r.wall_seconds, r.iterations, r.objective,
-                    100.0 * r.evaluation_seconds / total, 100.0 * setup / total, 1e6 * tg, 1e6 * tj,
-                    1e6 * th);
+        std::printf(
+            "| %s | %d | %.2f | %.1f | %d | %.9g | %.0f %% (setup %.1f %%) | %.1f | %.1f | "
+            "%.1f |\n",
+            p.name, n, 1e3 * setup, 1e3 * r.wall_seconds, r.iterations, r.objective,
+            100.0 * r.evaluation_seconds / total, 100.0 * setup / total, 1e6 * tg, 1e6 * tj,
+            1e6 * th);
       }
       std::fflush(stdout);
     }

@@ -19,10 +19,12 @@ add_library(dcol SHARED
   solution/trajectory.cpp
   solution/adjoints.cpp
   solution/simulation.cpp
+  solution/constraint_check.cpp
   ocp/evaluator.cpp
   solution/writers.cpp
   io/json_writer.cpp
   solve.cpp
+  continuation.cpp
   refine/error_estimates.cpp
   refine/refinement.cpp
   io/expression.cpp

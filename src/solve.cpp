@@ -6,6 +6,7 @@
 
 #include "dcol/core/error.hpp"
 #include "dcol/solution/adjoints.hpp"
+#include "dcol/solution/constraint_check.hpp"
 #include "dcol/solution/simulation.hpp"
 
 namespace dcol {
@@ -87,15 +88,20 @@ solution::Solution extract_solution(const Transcription& nlp, const nlp::SolveRe
   solution::estimate_adjoints(nlp, result.solution, s.parameters, s.phases);
   const nlp::StartPoint& m = result.solution;
   if (m.constraint_multipliers.size() == nlp.num_constraints()) {
-    s.linkage_multipliers = m.constraint_multipliers.segment(layout.linkage_row, layout.linkage_rows);
+    s.linkage_multipliers =
+        m.constraint_multipliers.segment(layout.linkage_row, layout.linkage_rows);
     for (const auto& pl : layout.phases) {
       Eigen::Vector4d z = Eigen::Vector4d::Zero();
-      if (pl.t0 >= 0) z.head<2>() << m.bound_lower_multipliers[pl.t0], m.bound_upper_multipliers[pl.t0];
-      if (pl.tf >= 0) z.tail<2>() << m.bound_lower_multipliers[pl.tf], m.bound_upper_multipliers[pl.tf];
+      if (pl.t0 >= 0)
+        z.head<2>() << m.bound_lower_multipliers[pl.t0], m.bound_upper_multipliers[pl.t0];
+      if (pl.tf >= 0)
+        z.tail<2>() << m.bound_lower_multipliers[pl.tf], m.bound_upper_multipliers[pl.tf];
       s.time_bound_multipliers.push_back(z);
     }
-    s.parameter_lower_multipliers = m.bound_lower_multipliers.segment(layout.parameter, layout.num_parameters);
-    s.parameter_upper_multipliers = m.bound_upper_multipliers.segment(layout.parameter, layout.num_parameters);
+    s.parameter_lower_multipliers =
+        m.bound_lower_multipliers.segment(layout.parameter, layout.num_parameters);
+    s.parameter_upper_multipliers =
+        m.bound_upper_multipliers.segment(layout.parameter, layout.num_parameters);
   }
   return s;
 }
@@ -117,8 +123,8 @@ nlp::StartPoint warm_start(const Transcription& nlp, const solution::Solution& p
     const transcription::PhaseLayout& pl = layout.phases[ph];
     const solution::PhaseTrajectory& from = previous.phases[ph];
     const int nx = pl.num_states, nu = pl.num_controls, intervals = pl.mesh.intervals();
-    const double T = (pl.tf >= 0 ? start.x[pl.tf] : pl.tf_fixed) -
-                     (pl.t0 >= 0 ? start.x[pl.t0] : pl.t0_fixed);
+    const double T =
+        (pl.tf >= 0 ? start.x[pl.tf] : pl.tf_fixed) - (pl.t0 >= 0 ? start.x[pl.t0] : pl.t0_fixed);
     // Linear interpolation of node data of the previous mesh at normalised time tau.
     auto at = [&](const MatrixXd& nodes, double tau) -> VectorXd {
       const int k = from.mesh.interval_of(tau);
@@ -223,6 +229,7 @@ solution::Solution run(Transcription& nlp, const SolveOptions& options,
   solution::Solution s = extract_solution(nlp, result);
   s.setup_seconds = setup_seconds;
   if (options.verify_by_simulation) solution::verify_by_simulation(nlp.problem(), s);
+  if (options.check_between_nodes) s.margins = solution::check_constraints(nlp.problem(), s);
   return s;
 }
 

@@ -17,20 +17,20 @@ using dcol::VecOut;
 struct Kitchen {
   template <class T>
   void operator()(const VecIn<T>& z, VecOut<T>& out) const {
+    using std::acos;
+    using std::asin;
+    using std::atan;
     using std::atan2;
     using std::cos;
+    using std::cosh;
     using std::exp;
     using std::log;
     using std::pow;
     using std::sin;
-    using std::sqrt;
-    using std::tanh;
-    using std::asin;
-    using std::acos;
-    using std::atan;
     using std::sinh;
-    using std::cosh;
+    using std::sqrt;
     using std::tan;
+    using std::tanh;
     const T a = z[0], b = z[1], c = z[2], d = z[3];
     out[0] = a * b + sin(c) * exp(d) - b / (2.0 + a * a);
     out[1] = sqrt(1.0 + c * c) * log(2.0 + b * b) + pow(a * a + 1.0, 1.5) - 3.0 / (1.0 + d * d);
@@ -129,7 +129,7 @@ TEST(Dual2, AtanTwoExactInEveryQuadrant) {
     const double r2 = x0 * x0 + y0 * y0;
     EXPECT_NEAR(r.g[0], -y0 / r2, 1e-13);
     EXPECT_NEAR(r.g[1], x0 / r2, 1e-13);
-    EXPECT_NEAR(r.h[0], 2 * x0 * y0 / (r2 * r2), 1e-12);  // d2/dx2
+    EXPECT_NEAR(r.h[0], 2 * x0 * y0 / (r2 * r2), 1e-12);   // d2/dx2
     EXPECT_NEAR(r.h[2], -2 * x0 * y0 / (r2 * r2), 1e-12);  // d2/dy2
   }
 }
@@ -203,7 +203,8 @@ TEST(VectorFunction, SparseDerivativesMatchFiniteDifferencesAcrossChunks) {
 TEST(VectorFunction, WeightedHessianMatchesFiniteDifferences) {
   auto fn = dcol::ad::make_ad_function("kitchen", kInputs, kOutputs, Kitchen{});
   auto ws = fn.make_workspace();
-  const Eigen::VectorXd w = (Eigen::VectorXd(kOutputs) << 0.3, -1.2, 0.7, 2.0, 5.0, -0.4).finished();
+  const Eigen::VectorXd w =
+      (Eigen::VectorXd(kOutputs) << 0.3, -1.2, 0.7, 2.0, 5.0, -0.4).finished();
   std::vector<double> hess(fn.hessian_pattern().size());
   fn.hessian(ws, kPoint.data(), w.data(), hess.data());
   auto weighted = [&](const Eigen::VectorXd& z) { return w.dot(eval_double(z)); };

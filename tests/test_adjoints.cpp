@@ -40,7 +40,8 @@ template <class Exact>
 double costate_error(const dcol::solution::PhaseTrajectory& p, Exact exact) {
   double e = 0.0;
   const VectorXd t = p.node_times();
-  for (int k = 0; k < t.size(); ++k) e = std::max(e, (p.costates.col(k) - exact(t[k])).cwiseAbs().maxCoeff());
+  for (int k = 0; k < t.size(); ++k)
+    e = std::max(e, (p.costates.col(k) - exact(t[k])).cwiseAbs().maxCoeff());
   return e;
 }
 
@@ -55,7 +56,8 @@ TEST(Adjoints, LinearQuadraticCostatesAndHamiltonian) {
       const Mesh mesh = non_uniform ? uneven(20) : Mesh::uniform(20);
       const auto sol = run(dcol::models::double_integrator_min_energy(), s, mesh);
       const auto& p = sol.phases[0];
-      const double e = costate_error(p, [](double t) { return Eigen::Vector2d(-12.0, 12.0 * t - 6.0); });
+      const double e =
+          costate_error(p, [](double t) { return Eigen::Vector2d(-12.0, 12.0 * t - 6.0); });
       const bool trapezoidal = s == Scheme::kTrapezoidal;
       EXPECT_LT(e, trapezoidal ? 0.3 : 1e-6);
       const auto h = dcol::solution::summarize_hamiltonian(p);
@@ -107,8 +109,8 @@ TEST(Adjoints, BrachistochroneCostatesAndHamiltonian) {
 // Bryson-Denham's state constraint x <= l is a variable bound; its multiplier is reported by
 // Ipopt's bound multipliers. The costates there: lambda_v = -u outside the arc.
 TEST(Adjoints, BrysonDenhamControlEqualsMinusLambdaV) {
-  const auto sol = run(dcol::models::bryson_denham(), Scheme::kHermiteSimpsonSeparated,
-                       Mesh::uniform(30));
+  const auto sol =
+      run(dcol::models::bryson_denham(), Scheme::kHermiteSimpsonSeparated, Mesh::uniform(30));
   const auto& p = sol.phases[0];
   // Stationarity of H = u^2 / 2 + lambda_x v + lambda_v u in u: u = -lambda_v, off the arc
   // [1/3, 2/3] and its junctions (where the bound's multiplier enters the costates).

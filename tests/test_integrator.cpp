@@ -68,7 +68,9 @@ TEST(Integrator, HarmonicOscillatorOverTenPeriods) {
 }
 
 // x' = u(t) with u piecewise constant: the integrator must land on each jump and restart there.
-double piecewise(double t) { return t < 1.0 ? 1.0 : (t < 2.5 ? -2.0 : 3.0); }
+double piecewise(double t) {
+  return t < 1.0 ? 1.0 : (t < 2.5 ? -2.0 : 3.0);
+}
 double piecewise_solution(double t) {
   if (t < 1.0) return t;
   if (t < 2.5) return 1.0 - 2.0 * (t - 1.0);

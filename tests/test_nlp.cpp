@@ -24,19 +24,33 @@ void* operator new(std::size_t size) {
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
   throw std::bad_alloc();
 }
-void* operator new[](std::size_t size) { return operator new(size); }
+void* operator new[](std::size_t size) {
+  return operator new(size);
+}
 void* operator new(std::size_t size, std::align_val_t align) {
   ++g_allocations;
   const std::size_t a = static_cast<std::size_t>(align);
   if (void* p = std::aligned_alloc(a, (size + a - 1) / a * a)) return p;
   throw std::bad_alloc();
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::align_val_t) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
+  std::free(p);
+}
 
 namespace {
 
@@ -68,7 +82,8 @@ dcol::ocp::Problem log_problem() {
   dcol::ocp::Problem problem;
   problem.add_phase("drift", {"x"}, {"u"})
       .set_dynamics(LogDynamics{})
-      .set_lagrange([](const auto&, const auto& u, const auto&, const auto&) { return u[0] * u[0]; })
+      .set_lagrange(
+          [](const auto&, const auto& u, const auto&, const auto&) { return u[0] * u[0]; })
       .fix_initial_state(VectorXd::Constant(1, 0.0))
       .set_initial_time(0.0)
       .set_final_time(1.0);
@@ -163,7 +178,8 @@ TEST(Nlp, EvaluationAfterSetUpAllocatesNothing) {
   for (Scheme scheme : {Scheme::kTrapezoidal, Scheme::kHermiteSimpsonSeparated,
                         Scheme::kHermiteSimpsonCompressed}) {
     SCOPED_TRACE(dcol::transcription::to_string(scheme));
-    for (auto make : {dcol::models::two_phase_min_time, dcol::models::double_integrator_min_energy}) {
+    for (auto make :
+         {dcol::models::two_phase_min_time, dcol::models::double_integrator_min_energy}) {
       dcol::transcription::Transcription nlp(make(), {scheme, Mesh::uniform(30)});
       const int n = nlp.num_variables(), m = nlp.num_constraints();
       VectorXd x = nlp.initial_point(), grad(n), g(m), lambda = VectorXd::Ones(m);

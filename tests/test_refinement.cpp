@@ -39,7 +39,8 @@ double mean_width(const Mesh& mesh, double a, double b) {
 TEST(ErrorEstimates, FourthOrderDefectsShrinkSixteenfoldAndVanishAtCollocationPoints) {
   std::vector<double> relative;
   for (int n : {10, 20}) {
-    const auto s = dcol::solve(dcol::models::brachistochrone(), start(Scheme::kHermiteSimpsonSeparated, n));
+    const auto s =
+        dcol::solve(dcol::models::brachistochrone(), start(Scheme::kHermiteSimpsonSeparated, n));
     ASSERT_TRUE(s.succeeded());
     const auto est = dcol::refine::estimate_errors(dcol::models::brachistochrone(), s);
     ASSERT_EQ(est[0].intervals.size(), static_cast<std::size_t>(n));
@@ -85,8 +86,7 @@ TEST(Refinement, BrysonDenhamClustersPointsAtTheJunctions) {
   EXPECT_NEAR(res.solution.objective, 4.0, 1e-6);
   const Mesh& mesh = res.solution.phases[0].mesh;
   // Around the junctions at 1/3 and 2/3 the mesh is finer than on the arc's middle.
-  const double near_junction =
-      0.5 * (mean_width(mesh, 0.28, 0.38) + mean_width(mesh, 0.62, 0.72));
+  const double near_junction = 0.5 * (mean_width(mesh, 0.28, 0.38) + mean_width(mesh, 0.62, 0.72));
   const double middle = mean_width(mesh, 0.45, 0.55);
   EXPECT_LT(near_junction, 0.5 * middle) << "junction " << near_junction << ", middle " << middle;
 }
@@ -113,7 +113,8 @@ TEST(Refinement, MinimumTimeRefinesAroundTheSwitch) {
   RefinementOptions r;
   r.tolerance = 1e-7;
   auto o = start(Scheme::kHermiteSimpsonSeparated, 15);  // odd: the switch is not on a node
-  const auto res = dcol::refine::solve_with_refinement(dcol::models::double_integrator_min_time(), o, r);
+  const auto res =
+      dcol::refine::solve_with_refinement(dcol::models::double_integrator_min_time(), o, r);
   ASSERT_TRUE(res.converged) << res.stop_reason;
   EXPECT_NEAR(res.solution.objective, 2.0, 1e-6);
   const Mesh& mesh = res.solution.phases[0].mesh;
@@ -138,15 +139,15 @@ TEST(Refinement, BudgetsStopTheLoopAndSaySo) {
   RefinementOptions r;
   r.tolerance = 1e-12;
   r.max_rounds = 2;
-  auto res = dcol::refine::solve_with_refinement(
-      dcol::models::hypersensitive(10000.0), start(Scheme::kHermiteSimpsonSeparated, 20), r);
+  auto res = dcol::refine::solve_with_refinement(dcol::models::hypersensitive(10000.0),
+                                                 start(Scheme::kHermiteSimpsonSeparated, 20), r);
   EXPECT_FALSE(res.converged);
   EXPECT_EQ(res.stop_reason, "round budget");
   EXPECT_EQ(res.history.size(), 2u);
   r.max_rounds = 10;
   r.max_intervals = 100;
-  res = dcol::refine::solve_with_refinement(
-      dcol::models::hypersensitive(10000.0), start(Scheme::kHermiteSimpsonSeparated, 20), r);
+  res = dcol::refine::solve_with_refinement(dcol::models::hypersensitive(10000.0),
+                                            start(Scheme::kHermiteSimpsonSeparated, 20), r);
   EXPECT_FALSE(res.converged);
   EXPECT_EQ(res.stop_reason, "point budget");
 }

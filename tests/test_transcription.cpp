@@ -133,8 +133,8 @@ class DerivativeCheck : public ::testing::TestWithParam<Scheme> {};
 
 // Relative agreement of two values with a floor on the scale.
 void expect_close(double exact, double fd, double tol, const std::string& what) {
-  EXPECT_LE(std::abs(exact - fd), tol * std::max(1.0, std::abs(exact))) << what << ": exact "
-                                                                        << exact << ", fd " << fd;
+  EXPECT_LE(std::abs(exact - fd), tol * std::max(1.0, std::abs(exact)))
+      << what << ": exact " << exact << ", fd " << fd;
 }
 
 TEST_P(DerivativeCheck, EveryProblemMatchesFiniteDifferences) {
@@ -214,8 +214,7 @@ TEST_P(DerivativeCheck, EveryProblemMatchesFiniteDifferences) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllSchemes, DerivativeCheck,
-                         ::testing::Values(Scheme::kTrapezoidal,
-                                           Scheme::kHermiteSimpsonSeparated,
+                         ::testing::Values(Scheme::kTrapezoidal, Scheme::kHermiteSimpsonSeparated,
                                            Scheme::kHermiteSimpsonCompressed));
 
 TEST(Layout, SizesFollowTheScheme) {
@@ -240,8 +239,8 @@ TEST(Layout, PatternsAreSortedUniqueAndBanded) {
   std::vector<int> per_row(nlp.num_constraints(), 0);
   for (const auto& e : jp) ++per_row[e.row];
   for (int count : per_row) EXPECT_LE(count, 13);
-  const double density = static_cast<double>(jp.size()) / nlp.num_constraints() /
-                         nlp.num_variables();
+  const double density =
+      static_cast<double>(jp.size()) / nlp.num_constraints() / nlp.num_variables();
   EXPECT_LT(density, 0.05);
 }
 

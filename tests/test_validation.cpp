@@ -26,7 +26,9 @@ SolveOptions options(Scheme scheme, int intervals) {
   return o;
 }
 
-std::string name(Scheme s) { return dcol::transcription::to_string(s); }
+std::string name(Scheme s) {
+  return dcol::transcription::to_string(s);
+}
 
 TEST(Validation, DoubleIntegratorMinimumTimeIsTwo) {
   for (Scheme s : kSchemes) {

@@ -8,8 +8,8 @@
 
 struct Slide {
   template <class T>
-  void operator()(const dcol::VecIn<T>& x, const dcol::VecIn<T>& u, const dcol::VecIn<T>&,
-                  const T&, dcol::VecOut<T>& dx) const {
+  void operator()(const dcol::VecIn<T>& x, const dcol::VecIn<T>& u, const dcol::VecIn<T>&, const T&,
+                  dcol::VecOut<T>& dx) const {
     using std::cos;
     using std::sin;
     dx[0] = x[2] * cos(u[0]);  // x' = v cos(theta)

@@ -18,7 +18,7 @@
 namespace dcol {
 
 struct SolveOptions {
-  transcription::PhaseGrid grid;               // used for every phase unless `grids` is given
+  transcription::PhaseGrid grid;                // used for every phase unless `grids` is given
   std::vector<transcription::PhaseGrid> grids;  // one per phase
   nlp::SolverOptions solver;
   nlp::IterationCallback callback;
@@ -26,6 +26,8 @@ struct SolveOptions {
   bool warm_start_multipliers = true;
   // Re-integrate the dynamics with the solved controls and record the deviation (simulation.hpp).
   bool verify_by_simulation = true;
+  // Evaluate path constraints and bounds densely between the nodes (constraint_check.hpp).
+  bool check_between_nodes = true;
 };
 
 // Solves from the problem's own guesses.

@@ -97,8 +97,8 @@ class TnlpAdapter : public Ipopt::TNLP {
   }
 
   bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z,
-                          Ipopt::Number* z_L, Ipopt::Number* z_U, Ipopt::Index m,
-                          bool init_lambda, Ipopt::Number* lambda) override {
+                          Ipopt::Number* z_L, Ipopt::Number* z_U, Ipopt::Index m, bool init_lambda,
+                          Ipopt::Number* lambda) override {
     if (init_x) std::copy(start_.x.data(), start_.x.data() + n, x);
     if (init_z) {
       if (start_.bound_lower_multipliers.size() != n) return false;
@@ -118,8 +118,7 @@ class TnlpAdapter : public Ipopt::TNLP {
   bool eval_grad_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number* grad_f) override {
     return timed([&] { return problem_.gradient(x, grad_f); });
   }
-  bool eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index,
-              Ipopt::Number* g) override {
+  bool eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Number* g) override {
     return timed([&] { return problem_.constraints(x, g); });
   }
   bool eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Index,
@@ -130,9 +129,9 @@ class TnlpAdapter : public Ipopt::TNLP {
     }
     return timed([&] { return problem_.jacobian(x, values); });
   }
-  bool eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number obj_factor,
-              Ipopt::Index, const Ipopt::Number* lambda, bool, Ipopt::Index,
-              Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) override {
+  bool eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number obj_factor, Ipopt::Index,
+              const Ipopt::Number* lambda, bool, Ipopt::Index, Ipopt::Index* iRow,
+              Ipopt::Index* jCol, Ipopt::Number* values) override {
     if (values == nullptr) {
       copy_pattern(problem_.hessian_pattern(), iRow, jCol);
       return true;
@@ -183,8 +182,7 @@ class TnlpAdapter : public Ipopt::TNLP {
   bool user_stopped() const { return user_stopped_; }
 
  private:
-  static void copy_pattern(const SparsityPattern& pattern, Ipopt::Index* rows,
-                           Ipopt::Index* cols) {
+  static void copy_pattern(const SparsityPattern& pattern, Ipopt::Index* rows, Ipopt::Index* cols) {
     for (std::size_t k = 0; k < pattern.size(); ++k) {
       rows[k] = pattern[k].row;
       cols[k] = pattern[k].col;
@@ -296,9 +294,9 @@ SolveResult IpoptSolver::solve(Problem& problem, const StartPoint& start) const 
                      " values; the problem has " + std::to_string(n) + " variables");
   }
   const bool warm = start.has_multipliers();
-  if (warm && (start.bound_lower_multipliers.size() != n ||
-               start.bound_upper_multipliers.size() != n ||
-               start.constraint_multipliers.size() != problem.num_constraints())) {
+  if (warm &&
+      (start.bound_lower_multipliers.size() != n || start.bound_upper_multipliers.size() != n ||
+       start.constraint_multipliers.size() != problem.num_constraints())) {
     throw InputError("warm-start multipliers do not match the problem's size");
   }
 

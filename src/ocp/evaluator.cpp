@@ -2,8 +2,7 @@
 
 namespace dcol::ocp {
 
-PhaseEvaluator::PhaseEvaluator(const Phase& phase)
-    : phase_(phase), z_(phase.point_inputs()) {
+PhaseEvaluator::PhaseEvaluator(const Phase& phase) : phase_(phase), z_(phase.point_inputs()) {
   dynamics_ws_ = phase.dynamics().make_workspace();
   if (phase.lagrange().valid()) lagrange_ws_ = phase.lagrange().make_workspace();
   for (const auto& c : phase.path_constraints()) {
@@ -35,8 +34,7 @@ void PhaseEvaluator::dynamics(const VectorXd& x, const VectorXd& u, const Vector
   phase_.dynamics().eval(dynamics_ws_, pack(x, u, p, t).data(), dx.data());
 }
 
-double PhaseEvaluator::lagrange(const VectorXd& x, const VectorXd& u, const VectorXd& p,
-                                double t) {
+double PhaseEvaluator::lagrange(const VectorXd& x, const VectorXd& u, const VectorXd& p, double t) {
   if (!phase_.lagrange().valid()) return 0.0;
   double out = 0.0;
   phase_.lagrange().eval(lagrange_ws_, pack(x, u, p, t).data(), &out);

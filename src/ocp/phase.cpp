@@ -7,7 +7,9 @@ namespace dcol::ocp {
 
 namespace {
 
-VectorXd filled(int n, double v) { return VectorXd::Constant(n, v); }
+VectorXd filled(int n, double v) {
+  return VectorXd::Constant(n, v);
+}
 
 }  // namespace
 
@@ -143,8 +145,8 @@ Phase& Phase::set_control_bounds(const VectorXd& lower, const VectorXd& upper) {
 
 namespace {
 
-TimeBounds make_time_bounds(const std::string& phase, const char* which, double lower,
-                            double upper, double guess) {
+TimeBounds make_time_bounds(const std::string& phase, const char* which, double lower, double upper,
+                            double guess) {
   std::ostringstream msg;
   msg << "phase '" << phase << "': " << which << " time ";
   if (!std::isfinite(lower) || !std::isfinite(upper) || !std::isfinite(guess)) {
@@ -221,9 +223,9 @@ void Phase::validate() const {
     for (int i = 0; i < num_states(); ++i) {
       if (std::max(lo[i], state_lower_[i]) > std::min(hi[i], state_upper_[i])) {
         std::ostringstream msg;
-        msg << "phase '" << name_ << "': " << what << " of '" << state_names_[i] << "' (["
-            << lo[i] << ", " << hi[i] << "]) lies outside the state bounds ([" << state_lower_[i]
-            << ", " << state_upper_[i] << "])";
+        msg << "phase '" << name_ << "': " << what << " of '" << state_names_[i] << "' ([" << lo[i]
+            << ", " << hi[i] << "]) lies outside the state bounds ([" << state_lower_[i] << ", "
+            << state_upper_[i] << "])";
         throw InputError(msg.str());
       }
     }
@@ -231,11 +233,13 @@ void Phase::validate() const {
   check_overlap("initial value", initial_lower_, initial_upper_);
   check_overlap("final value", final_lower_, final_upper_);
   if (t0_.lower > tf_.upper) {
-    throw InputError("phase '" + name_ + "': the initial time's lower bound exceeds the final "
+    throw InputError("phase '" + name_ +
+                     "': the initial time's lower bound exceeds the final "
                      "time's upper bound");
   }
   if (tf_.guess <= t0_.guess) {
-    throw InputError("phase '" + name_ + "': the final time guess must exceed the initial time "
+    throw InputError("phase '" + name_ +
+                     "': the final time guess must exceed the initial time "
                      "guess");
   }
 }

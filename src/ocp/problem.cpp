@@ -64,10 +64,9 @@ Problem& Problem::add_linkage(int phase_a, int phase_b, std::string name, const 
                               const VectorXd& upper, ad::VectorFunction f) {
   check_phase_index(phase_a);
   check_phase_index(phase_b);
-  const int inputs = phases_[phase_a].num_states() + phases_[phase_b].num_states() +
-                     num_parameters() + 2;
-  if (f.num_inputs() != inputs || f.num_outputs() != lower.size() ||
-      upper.size() != lower.size()) {
+  const int inputs =
+      phases_[phase_a].num_states() + phases_[phase_b].num_states() + num_parameters() + 2;
+  if (f.num_inputs() != inputs || f.num_outputs() != lower.size() || upper.size() != lower.size()) {
     throw InputError("linkage '" + name + "': sizes do not match the phases it links");
   }
   for (Index i = 0; i < lower.size(); ++i) {
@@ -83,8 +82,8 @@ Problem& Problem::add_linkage(int phase_a, int phase_b, std::string name, const 
 Problem& Problem::add_continuity(int phase_a, int phase_b) {
   check_phase_index(phase_a);
   check_phase_index(phase_b);
-  linkages_.push_back(continuity_linkage(phases_[phase_a], phases_[phase_b], phase_a, phase_b,
-                                         num_parameters()));
+  linkages_.push_back(
+      continuity_linkage(phases_[phase_a], phases_[phase_b], phase_a, phase_b, num_parameters()));
   return *this;
 }
 

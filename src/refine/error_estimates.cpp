@@ -88,10 +88,10 @@ std::vector<PhaseEstimates> estimate_errors(const ocp::Problem& problem,
         // a constraint turns on or off inside the interval (junctions, switches).
         double complementarity = 0.0;
         if (have_bounds) {
-          const VectorXd zl = (1 - s) * traj.bound_lower_density.col(k) +
-                              s * traj.bound_lower_density.col(k + 1);
-          const VectorXd zu = (1 - s) * traj.bound_upper_density.col(k) +
-                              s * traj.bound_upper_density.col(k + 1);
+          const VectorXd zl =
+              (1 - s) * traj.bound_lower_density.col(k) + s * traj.bound_lower_density.col(k + 1);
+          const VectorXd zu =
+              (1 - s) * traj.bound_upper_density.col(k) + s * traj.bound_upper_density.col(k + 1);
           for (int i = 0; i < nx + traj.num_controls(); ++i) {
             const double v = i < nx ? x[i] : u[i - nx];
             const double lo = i < nx ? phase.state_lower()[i] : phase.control_lower()[i - nx];

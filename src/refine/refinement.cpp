@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "dcol/solution/constraint_check.hpp"
 #include "dcol/solution/simulation.hpp"
 
 namespace dcol::refine {
@@ -21,11 +22,16 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+void finish(const ocp::Problem& problem, const SolveOptions& options, solution::Solution& s) {
+  if (options.verify_by_simulation) solution::verify_by_simulation(problem, s);
+  if (options.check_between_nodes) s.margins = solution::check_constraints(problem, s);
+}
+
 }  // namespace
 
 Mesh refine_mesh(const Mesh& mesh, const PhaseEstimates& estimates, Scheme scheme,
-                 const RefinementOptions& options, const MeshHistory& history,
-                 MeshHistory& next, double objective_scale) {
+                 const RefinementOptions& options, const MeshHistory& history, MeshHistory& next,
+                 double objective_scale) {
   const int n = mesh.intervals();
   const double q = transcription::scheme_order(scheme) + 1.0;
   std::vector<int> insert(n, 0);
@@ -41,7 +47,8 @@ Mesh refine_mesh(const Mesh& mesh, const PhaseEstimates& estimates, Scheme schem
     double r = 0.0;
     if (static_cast<int>(history.parent.size()) == n && history.parent[k] >= 0 &&
         history.inserted[k] > 0 && err > 0.0) {
-      const double observed = std::log(history.parent_error[k] / err) / std::log(1.0 + history.inserted[k]);
+      const double observed =
+          std::log(history.parent_error[k] / err) / std::log(1.0 + history.inserted[k]);
       r = std::clamp(q - observed, 0.0, q - 1.0);
     }
     int add = 1;
@@ -80,8 +87,9 @@ RefinementResult solve_with_refinement(const ocp::Problem& problem, const SolveO
                                        const solution::Solution& start) {
   if (!(refinement.tolerance > 0) || refinement.max_rounds < 1 || refinement.max_insert < 1 ||
       !(refinement.safety > 0 && refinement.safety <= 1)) {
-    throw InputError("refinement: tolerance must be positive, rounds and insertions at least 1, "
-                     "safety in (0, 1]");
+    throw InputError(
+        "refinement: tolerance must be positive, rounds and insertions at least 1, "
+        "safety in (0, 1]");
   }
   RefinementResult result;
   std::vector<transcription::PhaseGrid> grids = grids_for(problem, options);
@@ -101,12 +109,14 @@ RefinementResult solve_with_refinement(const ocp::Problem& problem, const SolveO
     SolveOptions o = options;
     o.grids = grids;
     o.verify_by_simulation = false;  // once, for the final solution
+    o.check_between_nodes = false;
     for (std::size_t ph = 0; ph < grids.size(); ++ph) {
       o.grids[ph].scheme =
           refinement.trapezoidal_first && round == 0 ? Scheme::kTrapezoidal : target[ph];
     }
     const auto t0 = std::chrono::steady_clock::now();
-    solution::Solution s = previous.phases.empty() ? solve(problem, o) : solve(problem, o, previous);
+    solution::Solution s =
+        previous.phases.empty() ? solve(problem, o) : solve(problem, o, previous);
     RefinementRound r;
     r.round = round;
     r.scheme = o.grids.front().scheme;
@@ -117,16 +127,16 @@ RefinementResult solve_with_refinement(const ocp::Problem& problem, const SolveO
     if (!s.succeeded()) {
       result.history.push_back(r);
       result.solution = std::move(s);
-      result.stop_reason = "round " + std::to_string(round) + " did not converge: " +
-                           result.solution.message;
+      result.stop_reason =
+          "round " + std::to_string(round) + " did not converge: " + result.solution.message;
       return result;
     }
     result.estimates = estimate_errors(problem, s);
     const double objective_scale = 1.0 + std::abs(s.objective);
     for (const auto& e : result.estimates) {
-      r.max_error = std::max(r.max_error, refinement.criterion == Criterion::kRelativeError
-                                              ? e.max_relative()
-                                              : e.max_defect());
+      r.max_error =
+          std::max(r.max_error, refinement.criterion == Criterion::kRelativeError ? e.max_relative()
+                                                                                  : e.max_defect());
       r.max_violation = std::max(r.max_violation, e.max_violation());
       for (const auto& i : e.intervals) {
         r.max_optimality = std::max(r.max_optimality, i.optimality_bound / objective_scale);
@@ -142,7 +152,7 @@ RefinementResult solve_with_refinement(const ocp::Problem& problem, const SolveO
         r.max_optimality <= refinement.optimality_tolerance) {
       result.converged = true;
       result.stop_reason = "tolerance met";
-      solution::verify_by_simulation(problem, result.solution);
+      finish(problem, options, result.solution);
       return result;
     }
     if (round + 1 == refinement.max_rounds) break;
@@ -160,14 +170,14 @@ RefinementResult solve_with_refinement(const ocp::Problem& problem, const SolveO
     }
     if (over_budget) {
       result.stop_reason = "point budget";
-      solution::verify_by_simulation(problem, result.solution);
+      finish(problem, options, result.solution);
       return result;
     }
     grids = std::move(next);
     previous = std::move(s);
   }
   result.stop_reason = "round budget";
-  solution::verify_by_simulation(problem, result.solution);
+  finish(problem, options, result.solution);
   return result;
 }
 

@@ -38,12 +38,13 @@ void estimate_adjoints(const transcription::Transcription& nlp, const nlp::Start
       // The one-sided estimates err by O(h) with opposite signs; weighting each by the other
       // side's width cancels that term on non-uniform meshes.
       for (int k = 0; k <= n; ++k) {
-        const double wl = k < n ? pl.mesh.width(k) : 0.0;   // weight of the left estimate
+        const double wl = k < n ? pl.mesh.width(k) : 0.0;      // weight of the left estimate
         const double wr = k > 0 ? pl.mesh.width(k - 1) : 0.0;  // weight of the right estimate
         VectorXd sum = VectorXd::Zero(nx);
         if (k < n) sum -= (wr > 0 ? wr : 1.0) * (simpson(k) + 0.5 * interp(k));
         if (k > 0) sum -= (wl > 0 ? wl : 1.0) * (simpson(k - 1) - 0.5 * interp(k - 1));
-        lambda.col(k) = sum / ((k < n ? (wr > 0 ? wr : 1.0) : 0.0) + (k > 0 ? (wl > 0 ? wl : 1.0) : 0.0));
+        lambda.col(k) =
+            sum / ((k < n ? (wr > 0 ? wr : 1.0) : 0.0) + (k > 0 ? (wl > 0 ? wl : 1.0) : 0.0));
       }
       // The one-sided end estimates are first order; the interior ones are not: extrapolate
       // quadratically from the three nearest interior nodes.

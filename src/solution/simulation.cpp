@@ -39,8 +39,8 @@ void verify_by_simulation(const ocp::Problem& problem, Solution& solution,
     }
     if (r.status != sim::IntegrationStatus::kSuccess) {
       check.integrated = false;
-      check.message = "phase '" + traj.name + "': the integration stopped at t = " +
-                      std::to_string(r.final_time);
+      check.message = "phase '" + traj.name +
+                      "': the integration stopped at t = " + std::to_string(r.final_time);
     }
     VectorXd scale = VectorXd::Ones(traj.num_states());
     for (Index k = 0; k < traj.states.cols(); ++k) {

@@ -73,7 +73,8 @@ namespace {
 [[noreturn]] void fail(const std::string& path, const YAML::Node& node, const std::string& what) {
   std::string where = path;
   if (node.IsDefined() && node.Mark().line >= 0) {
-    where += ":" + std::to_string(node.Mark().line + 1) + ":" + std::to_string(node.Mark().column + 1);
+    where +=
+        ":" + std::to_string(node.Mark().line + 1) + ":" + std::to_string(node.Mark().column + 1);
   }
   throw InputError(where + ": " + what);
 }
@@ -108,7 +109,8 @@ MatrixXd matrix(const std::string& path, const YAML::Node& n, Index rows) {
   for (Index r = 0; r < rows; ++r) {
     const VectorXd row = vector(path, n[static_cast<std::size_t>(r)]);
     if (r == 0) m.resize(rows, row.size());
-    if (row.size() != m.cols()) fail(path, n[static_cast<std::size_t>(r)], "rows of unequal length");
+    if (row.size() != m.cols())
+      fail(path, n[static_cast<std::size_t>(r)], "rows of unequal length");
     m.row(r) = row.transpose();
   }
   return m;
@@ -139,7 +141,7 @@ Solution read_json(const std::string& path) {
   s.objective = number(path, need(path, root, "objective"));
   s.iterations = need(path, root, "iterations").as<int>();
   s.status = need(path, root, "succeeded").as<bool>() ? nlp::SolveStatus::kSolved
-                                                       : nlp::SolveStatus::kSolverError;
+                                                      : nlp::SolveStatus::kSolverError;
   s.parameter_names = names(path, need(path, root, "parameter_names"));
   s.parameters = vector(path, need(path, root, "parameters"));
   const YAML::Node phases = need(path, root, "phases");
@@ -170,8 +172,8 @@ Solution read_json(const std::string& path) {
     if (nu == 0) p.controls.resize(0, nodes);
     if (p.scheme != transcription::Scheme::kTrapezoidal) {
       p.mid_states = matrix(path, need(path, ph, "mid_states"), nx);
-      p.mid_controls = nu > 0 ? matrix(path, need(path, ph, "mid_controls"), nu)
-                              : MatrixXd(0, nodes - 1);
+      p.mid_controls =
+          nu > 0 ? matrix(path, need(path, ph, "mid_controls"), nu) : MatrixXd(0, nodes - 1);
     }
     s.phases.push_back(std::move(p));
   }

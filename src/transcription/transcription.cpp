@@ -91,7 +91,9 @@ std::string format_time(double t) {
   return s.str();
 }
 
-double clamp_into(double v, double lo, double hi) { return std::min(std::max(v, lo), hi); }
+double clamp_into(double v, double lo, double hi) {
+  return std::min(std::max(v, lo), hi);
+}
 
 // A representative value inside [lo, hi]: the midpoint when finite, else the finite end, else 0
 // (clamped), preferring `preferred` when it is inside.
@@ -189,9 +191,9 @@ class Transcription::Impl {
     int point = 0;
     int node_a = 0, node_b = 0;  // point indices
     int defect = 0;
-    std::vector<int> local_var;  // NLP variable of each local column, -1 when fixed
-    MatrixXd jm;                 // dz_c / dl (inputs x L)
-    std::vector<std::pair<int, int>> jac_pairs;   // (f row, local column) structurally nonzero
+    std::vector<int> local_var;                  // NLP variable of each local column, -1 when fixed
+    MatrixXd jm;                                 // dz_c / dl (inputs x L)
+    std::vector<std::pair<int, int>> jac_pairs;  // (f row, local column) structurally nonzero
     std::vector<std::pair<int, int>> hess_pairs;  // (a, b), a >= b, local
   };
 
@@ -245,8 +247,8 @@ class Transcription::Impl {
   std::vector<int> map_ptr_;
   std::vector<MapEntry> map_entries_;
   std::vector<double> hess_buffer_;
-  std::vector<double> weights_;      // per instance output weights, offset = out
-  std::vector<double> cross_;        // z-space scratch
+  std::vector<double> weights_;  // per instance output weights, offset = out
+  std::vector<double> cross_;    // z-space scratch
   VectorXd local_grad_, local_y_;
   MatrixXd local_h_, local_hjm_, local_jf_, local_jd_;
 
@@ -439,7 +441,8 @@ void Transcription::Impl::build_points() {
       std::vector<double> constant;
       const auto map = point_map(ph, x_var, x_var + nx, tau, constant);
       pt.dynamics = add_instance(phase.dynamics(), map, constant, where);
-      if (phase.lagrange().valid()) pt.lagrange = add_instance(phase.lagrange(), map, constant, where);
+      if (phase.lagrange().valid())
+        pt.lagrange = add_instance(phase.lagrange(), map, constant, where);
       pt.path_row = path_row;
       for (const auto& c : phase.path_constraints()) {
         const int inst = add_instance(c.function, map, constant, where);
@@ -563,8 +566,10 @@ void Transcription::Impl::build_boundaries() {
     const std::string where = "phase '" + phase.name() + "', boundary";
     boundary_instances_.push_back(static_cast<int>(instances_.size()));
     boundary_counts_.push_back(static_cast<int>(phase.boundary_constraints().size()));
-    for (const auto& c : phase.boundary_constraints()) add_instance(c.function, map, constant, where);
-    mayer_.push_back(phase.mayer().valid() ? add_instance(phase.mayer(), map, constant, where) : -1);
+    for (const auto& c : phase.boundary_constraints())
+      add_instance(c.function, map, constant, where);
+    mayer_.push_back(phase.mayer().valid() ? add_instance(phase.mayer(), map, constant, where)
+                                           : -1);
   }
   int row = layout.linkage_row;
   for (const auto& l : problem.linkages()) {
@@ -587,9 +592,9 @@ void Transcription::Impl::build_boundaries() {
       constant[b0 + b.num_states] = b.t0_fixed;
     }
     for (int i = 0; i < np; ++i) map[b0 + b.num_states + 1 + i] = {{layout.parameter + i, 1.0}};
-    links_.push_back({add_instance(l.constraint.function, map, constant,
-                                   "linkage '" + l.constraint.name + "'"),
-                      row});
+    links_.push_back(
+        {add_instance(l.constraint.function, map, constant, "linkage '" + l.constraint.name + "'"),
+         row});
     row += static_cast<int>(l.constraint.lower.size());
   }
 }
@@ -782,8 +787,7 @@ VectorXd Transcription::Impl::initial_point() const {
       const Index k = g.time.size();
       Index j = std::upper_bound(g.time.data(), g.time.data() + k, t) - g.time.data() - 1;
       j = std::clamp<Index>(j, 0, k - 2);
-      const double s =
-          std::clamp((t - g.time[j]) / (g.time[j + 1] - g.time[j]), 0.0, 1.0);
+      const double s = std::clamp((t - g.time[j]) / (g.time[j + 1] - g.time[j]), 0.0, 1.0);
       v.segment(var, nx) = (1.0 - s) * g.states.col(j) + s * g.states.col(j + 1);
       v.segment(var + nx, nu) = (1.0 - s) * g.controls.col(j) + s * g.controls.col(j + 1);
     };
@@ -843,11 +847,11 @@ void Transcription::Impl::compute_scaling() {
     for (int i = 0; i < nx + nu; ++i) {
       double magnitude = 0.0;
       for (int var : points) magnitude = std::max(magnitude, std::abs(v0[var + i]));
-      const double typ =
-          i < nx ? typical(phase.state_scale()[i], phase.state_lower()[i], phase.state_upper()[i],
-                           magnitude)
-                 : typical(phase.control_scale()[i - nx], phase.control_lower()[i - nx],
-                           phase.control_upper()[i - nx], magnitude);
+      const double typ = i < nx
+                             ? typical(phase.state_scale()[i], phase.state_lower()[i],
+                                       phase.state_upper()[i], magnitude)
+                             : typical(phase.control_scale()[i - nx], phase.control_lower()[i - nx],
+                                       phase.control_upper()[i - nx], magnitude);
       for (int var : points) x_scale[var + i] = 1.0 / typ;
       if (i < nx) {
         for (int k = 0; k < pl.mesh.intervals(); ++k) {
@@ -948,8 +952,8 @@ bool Transcription::Impl::check_values(const Instance& inst) {
   for (int i = 0; i < m; ++i) {
     if (!std::isfinite(out[i])) {
       std::ostringstream msg;
-      msg << "function '" << inst.fn(*this).name() << "' returned " << out[i] << " at output "
-          << i << " (" << inst.where << ", inputs";
+      msg << "function '" << inst.fn(*this).name() << "' returned " << out[i] << " at output " << i
+          << " (" << inst.where << ", inputs";
       const int n = inst.fn(*this).num_inputs();
       for (int a = 0; a < n; ++a) msg << (a ? ", " : " ") << z_[inst.z + a];
       msg << ")";
@@ -1047,8 +1051,8 @@ bool Transcription::Impl::ensure_jacobians(const double* v) {
   auto eval = [&](int i) {
     if (i < 0) return;
     const Instance& inst = instances_[i];
-    inst.fn(*this).jacobian(functions[inst.function].ws, z_.data() + inst.z,
-                            out_.data() + inst.out, jac_.data() + inst.jac);
+    inst.fn(*this).jacobian(functions[inst.function].ws, z_.data() + inst.z, out_.data() + inst.out,
+                            jac_.data() + inst.jac);
     ok = ok && check_jacobian(inst);
   };
   for (const Point& pt : points_) {
@@ -1249,7 +1253,8 @@ bool Transcription::Impl::constraints(const double* v, double* g) {
     const double scale = -duration(d.phase, v) * d.dtau;
     for (int i = 0; i < nx; ++i) {
       double s = 0.0;
-      for (int j = 0; j < d.num_linear; ++j) s += d.lin_coef[j] * v[points_[d.lin_point[j]].x_var + i];
+      for (int j = 0; j < d.num_linear; ++j)
+        s += d.lin_coef[j] * v[points_[d.lin_point[j]].x_var + i];
       for (int q = 0; q < d.num_dyn; ++q) {
         s += scale * d.dyn_coef[q] * out_[instances_[points_[d.dyn_point[q]].dynamics].out + i];
       }
@@ -1446,7 +1451,8 @@ bool Transcription::Impl::hessian(const double* v, double sigma, const double* l
     if (free_time) {
       std::fill_n(cross_.data(), n_in, 0.0);
       const auto& fp = fi.fn(*this).jacobian_pattern();
-      for (std::size_t e = 0; e < fp.size(); ++e) cross_[fp[e].col] += w[fp[e].row] * jac_[fi.jac + e];
+      for (std::size_t e = 0; e < fp.size(); ++e)
+        cross_[fp[e].col] += w[fp[e].row] * jac_[fi.jac + e];
     }
     const int nx = pl.num_states;
     for (int i = 0; i < nx; ++i) w[i] *= T;
@@ -1509,8 +1515,9 @@ std::string Transcription::Impl::describe_variable(int var) const {
     if (var == pl.tf) return pname + " final time";
     const int stride = pl.num_states + pl.num_controls;
     auto name_of = [&](int offset) {
-      return offset < pl.num_states ? "state '" + phase.state_names()[offset] + "'"
-                                    : "control '" + phase.control_names()[offset - pl.num_states] + "'";
+      return offset < pl.num_states
+                 ? "state '" + phase.state_names()[offset] + "'"
+                 : "control '" + phase.control_names()[offset - pl.num_states] + "'";
     };
     for (std::size_t k = 0; k < pl.node.size(); ++k) {
       if (var >= pl.node[k] && var < pl.node[k] + stride) {
@@ -1565,11 +1572,21 @@ Transcription::Transcription(const ocp::Problem& problem, const PhaseGrid& grid)
     : Transcription(problem, std::vector<PhaseGrid>(problem.num_phases(), grid)) {}
 Transcription::~Transcription() = default;
 
-const ocp::Problem& Transcription::problem() const { return impl_->problem; }
-const Layout& Transcription::layout() const { return impl_->layout; }
-VectorXd Transcription::initial_point() const { return impl_->initial_point(); }
-int Transcription::num_variables() const { return impl_->layout.num_variables; }
-int Transcription::num_constraints() const { return impl_->layout.num_constraints; }
+const ocp::Problem& Transcription::problem() const {
+  return impl_->problem;
+}
+const Layout& Transcription::layout() const {
+  return impl_->layout;
+}
+VectorXd Transcription::initial_point() const {
+  return impl_->initial_point();
+}
+int Transcription::num_variables() const {
+  return impl_->layout.num_variables;
+}
+int Transcription::num_constraints() const {
+  return impl_->layout.num_constraints;
+}
 void Transcription::bounds(Eigen::Ref<VectorXd> xl, Eigen::Ref<VectorXd> xu,
                            Eigen::Ref<VectorXd> gl, Eigen::Ref<VectorXd> gu) const {
   impl_->bounds(xl, xu, gl, gu);
@@ -1580,16 +1597,24 @@ const SparsityPattern& Transcription::jacobian_pattern() const {
 const SparsityPattern& Transcription::hessian_pattern() const {
   return impl_->hess_scatter.pattern();
 }
-bool Transcription::objective(const double* x, double& f) { return impl_->objective(x, f); }
-bool Transcription::gradient(const double* x, double* grad) { return impl_->gradient(x, grad); }
-bool Transcription::constraints(const double* x, double* g) { return impl_->constraints(x, g); }
+bool Transcription::objective(const double* x, double& f) {
+  return impl_->objective(x, f);
+}
+bool Transcription::gradient(const double* x, double* grad) {
+  return impl_->gradient(x, grad);
+}
+bool Transcription::constraints(const double* x, double* g) {
+  return impl_->constraints(x, g);
+}
 bool Transcription::jacobian(const double* x, double* values) {
   return impl_->jacobian(x, values);
 }
 bool Transcription::hessian(const double* x, double sigma, const double* lambda, double* values) {
   return impl_->hessian(x, sigma, lambda, values);
 }
-const std::string& Transcription::last_error() const { return impl_->last_error; }
+const std::string& Transcription::last_error() const {
+  return impl_->last_error;
+}
 bool Transcription::scaling(double& objective_scale, Eigen::Ref<VectorXd> x_scale,
                             Eigen::Ref<VectorXd> g_scale) const {
   objective_scale = impl_->objective_scale;
@@ -1611,7 +1636,9 @@ void Transcription::eval_dynamics(int phase, const double* x, const double* u, c
     }
   }
 }
-std::string Transcription::describe_row(int row) const { return impl_->describe_row(row); }
+std::string Transcription::describe_row(int row) const {
+  return impl_->describe_row(row);
+}
 std::string Transcription::describe_variable(int var) const {
   return impl_->describe_variable(var);
 }

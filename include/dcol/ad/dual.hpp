@@ -128,13 +128,19 @@ inline Dual<N> operator/(double a, const Dual<N>& b) {
   return chain(b, a * inv, -a * inv * inv);
 }
 
-#define DCOL_AD_DUAL_COMPARE(op)                                                        \
-  template <int N>                                                                      \
-  inline bool operator op(const Dual<N>& a, const Dual<N>& b) { return a.v op b.v; }    \
-  template <int N>                                                                      \
-  inline bool operator op(const Dual<N>& a, double b) { return a.v op b; }              \
-  template <int N>                                                                      \
-  inline bool operator op(double a, const Dual<N>& b) { return a op b.v; }
+#define DCOL_AD_DUAL_COMPARE(op)                                \
+  template <int N>                                              \
+  inline bool operator op(const Dual<N>& a, const Dual<N>& b) { \
+    return a.v op b.v;                                          \
+  }                                                             \
+  template <int N>                                              \
+  inline bool operator op(const Dual<N>& a, double b) {         \
+    return a.v op b;                                            \
+  }                                                             \
+  template <int N>                                              \
+  inline bool operator op(double a, const Dual<N>& b) {         \
+    return a op b.v;                                            \
+  }
 DCOL_AD_DUAL_COMPARE(==)
 DCOL_AD_DUAL_COMPARE(!=)
 DCOL_AD_DUAL_COMPARE(<)

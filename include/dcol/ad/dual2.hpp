@@ -12,7 +12,9 @@
 
 namespace dcol::ad {
 
-constexpr int packed_size(int n) { return n * (n + 1) / 2; }
+constexpr int packed_size(int n) {
+  return n * (n + 1) / 2;
+}
 
 template <int N>
 struct Dual2 {
@@ -143,13 +145,19 @@ inline Dual2<N> operator/(double a, const Dual2<N>& b) {
   return chain(b, a * inv, -a * inv * inv, 2.0 * a * inv * inv * inv);
 }
 
-#define DCOL_AD_DUAL2_COMPARE(op)                                                       \
-  template <int N>                                                                      \
-  inline bool operator op(const Dual2<N>& a, const Dual2<N>& b) { return a.v op b.v; }  \
-  template <int N>                                                                      \
-  inline bool operator op(const Dual2<N>& a, double b) { return a.v op b; }             \
-  template <int N>                                                                      \
-  inline bool operator op(double a, const Dual2<N>& b) { return a op b.v; }
+#define DCOL_AD_DUAL2_COMPARE(op)                                 \
+  template <int N>                                                \
+  inline bool operator op(const Dual2<N>& a, const Dual2<N>& b) { \
+    return a.v op b.v;                                            \
+  }                                                               \
+  template <int N>                                                \
+  inline bool operator op(const Dual2<N>& a, double b) {          \
+    return a.v op b;                                              \
+  }                                                               \
+  template <int N>                                                \
+  inline bool operator op(double a, const Dual2<N>& b) {          \
+    return a op b.v;                                              \
+  }
 DCOL_AD_DUAL2_COMPARE(==)
 DCOL_AD_DUAL2_COMPARE(!=)
 DCOL_AD_DUAL2_COMPARE(<)

@@ -40,8 +40,7 @@ class FunctionImpl {
   virtual ~FunctionImpl() = default;
   virtual std::unique_ptr<FunctionWorkspace> make_workspace() const = 0;
   virtual void eval(FunctionWorkspace& ws, const double* z, double* out) const = 0;
-  virtual void jacobian(FunctionWorkspace& ws, const double* z, double* out,
-                        double* jac) const = 0;
+  virtual void jacobian(FunctionWorkspace& ws, const double* z, double* out, double* jac) const = 0;
   // Writes sum_i weights[i] * d2 out_i / dz2 at the Hessian pattern's entries.
   virtual void hessian(FunctionWorkspace& ws, const double* z, const double* weights,
                        double* hess) const = 0;
@@ -126,7 +125,8 @@ decltype(auto) with_capacity(int capacity, Visitor&& visit) {
 
 // A deterministic spread of nominal values in [-1.7, 1.7] without zeros, for tracing.
 inline double nominal_value(int trial, int input) {
-  unsigned s = 2654435761u * static_cast<unsigned>(input + 1) + 40503u * static_cast<unsigned>(trial + 1);
+  unsigned s =
+      2654435761u * static_cast<unsigned>(input + 1) + 40503u * static_cast<unsigned>(trial + 1);
   s ^= s >> 13;
   s *= 0x5bd1e995u;
   s ^= s >> 15;
@@ -203,7 +203,8 @@ class AdFunction final : public FunctionImpl {
       eval(ws, z, out);
       return;
     }
-    with_capacity(jac_capacity_, [&](auto c) { jacobian_with<decltype(c)::value>(ws, z, out, jac); });
+    with_capacity(jac_capacity_,
+                  [&](auto c) { jacobian_with<decltype(c)::value>(ws, z, out, jac); });
   }
 
   void hessian(FunctionWorkspace& ws, const double* z, const double* weights,
@@ -267,8 +268,7 @@ class AdFunction final : public FunctionImpl {
       if (slot[j] == 0) jac_columns_.push_back(j);
     }
     jac_capacity_ = capacity_for(static_cast<int>(jac_columns_.size()));
-    const int chunks =
-        (static_cast<int>(jac_columns_.size()) + jac_capacity_ - 1) / jac_capacity_;
+    const int chunks = (static_cast<int>(jac_columns_.size()) + jac_capacity_ - 1) / jac_capacity_;
     jac_entries_by_chunk_.assign(chunks, {});
     std::vector<int> position(num_inputs_, -1);
     for (int k = 0; k < static_cast<int>(jac_columns_.size()); ++k) position[jac_columns_[k]] = k;

@@ -120,31 +120,61 @@ inline Tracer piecewise_linear(const Tracer& a, const Tracer& b, double f) {
   return r;
 }
 
-inline Tracer operator+(const Tracer& a) { return a; }
+inline Tracer operator+(const Tracer& a) {
+  return a;
+}
 inline Tracer operator-(Tracer a) {
   a.v = -a.v;
   return a;
 }
-inline Tracer operator+(Tracer a, const Tracer& b) { return a += b; }
-inline Tracer operator-(Tracer a, const Tracer& b) { return a -= b; }
-inline Tracer operator*(Tracer a, const Tracer& b) { return a *= b; }
-inline Tracer operator/(Tracer a, const Tracer& b) { return a /= b; }
-inline Tracer operator+(Tracer a, double b) { return a += b; }
-inline Tracer operator-(Tracer a, double b) { return a -= b; }
-inline Tracer operator*(Tracer a, double b) { return a *= b; }
-inline Tracer operator/(Tracer a, double b) { return a /= b; }
-inline Tracer operator+(double a, Tracer b) { return b += a; }
+inline Tracer operator+(Tracer a, const Tracer& b) {
+  return a += b;
+}
+inline Tracer operator-(Tracer a, const Tracer& b) {
+  return a -= b;
+}
+inline Tracer operator*(Tracer a, const Tracer& b) {
+  return a *= b;
+}
+inline Tracer operator/(Tracer a, const Tracer& b) {
+  return a /= b;
+}
+inline Tracer operator+(Tracer a, double b) {
+  return a += b;
+}
+inline Tracer operator-(Tracer a, double b) {
+  return a -= b;
+}
+inline Tracer operator*(Tracer a, double b) {
+  return a *= b;
+}
+inline Tracer operator/(Tracer a, double b) {
+  return a /= b;
+}
+inline Tracer operator+(double a, Tracer b) {
+  return b += a;
+}
 inline Tracer operator-(double a, Tracer b) {
   b.v = a - b.v;
   return b;
 }
-inline Tracer operator*(double a, Tracer b) { return b *= a; }
-inline Tracer operator/(double a, const Tracer& b) { return nonlinear(b, a / b.v); }
+inline Tracer operator*(double a, Tracer b) {
+  return b *= a;
+}
+inline Tracer operator/(double a, const Tracer& b) {
+  return nonlinear(b, a / b.v);
+}
 
-#define DCOL_AD_TRACER_COMPARE(op)                                                    \
-  inline bool operator op(const Tracer& a, const Tracer& b) { return a.v op b.v; }    \
-  inline bool operator op(const Tracer& a, double b) { return a.v op b; }             \
-  inline bool operator op(double a, const Tracer& b) { return a op b.v; }
+#define DCOL_AD_TRACER_COMPARE(op)                            \
+  inline bool operator op(const Tracer& a, const Tracer& b) { \
+    return a.v op b.v;                                        \
+  }                                                           \
+  inline bool operator op(const Tracer& a, double b) {        \
+    return a.v op b;                                          \
+  }                                                           \
+  inline bool operator op(double a, const Tracer& b) {        \
+    return a op b.v;                                          \
+  }
 DCOL_AD_TRACER_COMPARE(==)
 DCOL_AD_TRACER_COMPARE(!=)
 DCOL_AD_TRACER_COMPARE(<)
@@ -153,36 +183,78 @@ DCOL_AD_TRACER_COMPARE(>)
 DCOL_AD_TRACER_COMPARE(>=)
 #undef DCOL_AD_TRACER_COMPARE
 
-inline double value(const Tracer& a) { return a.v; }
+inline double value(const Tracer& a) {
+  return a.v;
+}
 
-inline Tracer sin(const Tracer& a) { return nonlinear(a, std::sin(a.v)); }
-inline Tracer cos(const Tracer& a) { return nonlinear(a, std::cos(a.v)); }
-inline Tracer tan(const Tracer& a) { return nonlinear(a, std::tan(a.v)); }
-inline Tracer asin(const Tracer& a) { return nonlinear(a, std::asin(a.v)); }
-inline Tracer acos(const Tracer& a) { return nonlinear(a, std::acos(a.v)); }
-inline Tracer atan(const Tracer& a) { return nonlinear(a, std::atan(a.v)); }
-inline Tracer sinh(const Tracer& a) { return nonlinear(a, std::sinh(a.v)); }
-inline Tracer cosh(const Tracer& a) { return nonlinear(a, std::cosh(a.v)); }
-inline Tracer tanh(const Tracer& a) { return nonlinear(a, std::tanh(a.v)); }
-inline Tracer exp(const Tracer& a) { return nonlinear(a, std::exp(a.v)); }
-inline Tracer log(const Tracer& a) { return nonlinear(a, std::log(a.v)); }
-inline Tracer sqrt(const Tracer& a) { return nonlinear(a, std::sqrt(a.v)); }
-inline Tracer abs(const Tracer& a) { return piecewise_linear(a, Tracer(), std::abs(a.v)); }
-inline Tracer fabs(const Tracer& a) { return abs(a); }
-inline Tracer floor(const Tracer& a) { return Tracer(std::floor(a.v)); }
-inline Tracer ceil(const Tracer& a) { return Tracer(std::ceil(a.v)); }
+inline Tracer sin(const Tracer& a) {
+  return nonlinear(a, std::sin(a.v));
+}
+inline Tracer cos(const Tracer& a) {
+  return nonlinear(a, std::cos(a.v));
+}
+inline Tracer tan(const Tracer& a) {
+  return nonlinear(a, std::tan(a.v));
+}
+inline Tracer asin(const Tracer& a) {
+  return nonlinear(a, std::asin(a.v));
+}
+inline Tracer acos(const Tracer& a) {
+  return nonlinear(a, std::acos(a.v));
+}
+inline Tracer atan(const Tracer& a) {
+  return nonlinear(a, std::atan(a.v));
+}
+inline Tracer sinh(const Tracer& a) {
+  return nonlinear(a, std::sinh(a.v));
+}
+inline Tracer cosh(const Tracer& a) {
+  return nonlinear(a, std::cosh(a.v));
+}
+inline Tracer tanh(const Tracer& a) {
+  return nonlinear(a, std::tanh(a.v));
+}
+inline Tracer exp(const Tracer& a) {
+  return nonlinear(a, std::exp(a.v));
+}
+inline Tracer log(const Tracer& a) {
+  return nonlinear(a, std::log(a.v));
+}
+inline Tracer sqrt(const Tracer& a) {
+  return nonlinear(a, std::sqrt(a.v));
+}
+inline Tracer abs(const Tracer& a) {
+  return piecewise_linear(a, Tracer(), std::abs(a.v));
+}
+inline Tracer fabs(const Tracer& a) {
+  return abs(a);
+}
+inline Tracer floor(const Tracer& a) {
+  return Tracer(std::floor(a.v));
+}
+inline Tracer ceil(const Tracer& a) {
+  return Tracer(std::ceil(a.v));
+}
 inline Tracer pow(const Tracer& a, double b) {
   if (b == 0.0) return Tracer(1.0);
   if (b == 1.0) return a;
   return nonlinear(a, std::pow(a.v, b));
 }
-inline Tracer pow(const Tracer& a, const Tracer& b) { return nonlinear(a, b, std::pow(a.v, b.v)); }
-inline Tracer pow(double a, const Tracer& b) { return nonlinear(b, std::pow(a, b.v)); }
+inline Tracer pow(const Tracer& a, const Tracer& b) {
+  return nonlinear(a, b, std::pow(a.v, b.v));
+}
+inline Tracer pow(double a, const Tracer& b) {
+  return nonlinear(b, std::pow(a, b.v));
+}
 inline Tracer atan2(const Tracer& y, const Tracer& x) {
   return nonlinear(y, x, std::atan2(y.v, x.v));
 }
-inline Tracer atan2(const Tracer& y, double x) { return atan2(y, Tracer(x)); }
-inline Tracer atan2(double y, const Tracer& x) { return atan2(Tracer(y), x); }
+inline Tracer atan2(const Tracer& y, double x) {
+  return atan2(y, Tracer(x));
+}
+inline Tracer atan2(double y, const Tracer& x) {
+  return atan2(Tracer(y), x);
+}
 inline Tracer hypot(const Tracer& a, const Tracer& b) {
   return nonlinear(a, b, std::hypot(a.v, b.v));
 }
@@ -193,13 +265,27 @@ inline Tracer min(const Tracer& a, const Tracer& b) {
 inline Tracer max(const Tracer& a, const Tracer& b) {
   return piecewise_linear(a, b, std::max(a.v, b.v));
 }
-inline Tracer min(const Tracer& a, double b) { return min(a, Tracer(b)); }
-inline Tracer max(const Tracer& a, double b) { return max(a, Tracer(b)); }
-inline Tracer min(double a, const Tracer& b) { return min(Tracer(a), b); }
-inline Tracer max(double a, const Tracer& b) { return max(Tracer(a), b); }
-inline bool isfinite(const Tracer& a) { return std::isfinite(a.v); }
-inline bool isnan(const Tracer& a) { return std::isnan(a.v); }
-inline bool isinf(const Tracer& a) { return std::isinf(a.v); }
+inline Tracer min(const Tracer& a, double b) {
+  return min(a, Tracer(b));
+}
+inline Tracer max(const Tracer& a, double b) {
+  return max(a, Tracer(b));
+}
+inline Tracer min(double a, const Tracer& b) {
+  return min(Tracer(a), b);
+}
+inline Tracer max(double a, const Tracer& b) {
+  return max(Tracer(a), b);
+}
+inline bool isfinite(const Tracer& a) {
+  return std::isfinite(a.v);
+}
+inline bool isnan(const Tracer& a) {
+  return std::isnan(a.v);
+}
+inline bool isinf(const Tracer& a) {
+  return std::isinf(a.v);
+}
 
 }  // namespace dcol::ad
 

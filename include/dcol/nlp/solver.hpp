@@ -79,7 +79,7 @@ struct SolveResult {
   double solver_seconds = 0.0;      // wall_seconds - evaluation_seconds
   double primal_infeasibility = 0.0;
   double dual_infeasibility = 0.0;
-  StartPoint solution;  // x and multipliers: a warm start for the next solve
+  StartPoint solution;   // x and multipliers: a warm start for the next solve
   VectorXd constraints;  // g(x)
 };
 

@@ -81,8 +81,7 @@ struct LinkageAdapter {
 };
 
 template <class F>
-ad::VectorFunction make_point_function(std::string name, int nx, int nu, int np, int outputs,
-                                       F f) {
+ad::VectorFunction make_point_function(std::string name, int nx, int nu, int np, int outputs, F f) {
   return ad::make_ad_function(std::move(name), nx + nu + np + 1, outputs,
                               PointAdapter<F>{std::move(f), nx, nu, np});
 }
@@ -106,8 +105,8 @@ ad::VectorFunction make_scalar_boundary_function(std::string name, int nx, int n
 }
 
 template <class F>
-ad::VectorFunction make_linkage_function(std::string name, int nx_a, int nx_b, int np,
-                                         int outputs, F f) {
+ad::VectorFunction make_linkage_function(std::string name, int nx_a, int nx_b, int np, int outputs,
+                                         F f) {
   return ad::make_ad_function(std::move(name), nx_a + nx_b + np + 2, outputs,
                               LinkageAdapter<F>{std::move(f), nx_a, nx_b, np});
 }

@@ -65,8 +65,8 @@ class Phase {
 
   template <class F>
   Phase& add_path_constraint(std::string name, const VectorXd& lower, const VectorXd& upper, F f) {
-    auto fn = make_point_function(name_ + "." + name, num_states(), num_controls(),
-                                  num_parameters_, static_cast<int>(lower.size()), std::move(f));
+    auto fn = make_point_function(name_ + "." + name, num_states(), num_controls(), num_parameters_,
+                                  static_cast<int>(lower.size()), std::move(f));
     return add_path_constraint(std::move(name), lower, upper, std::move(fn));
   }
   Phase& add_path_constraint(std::string name, const VectorXd& lower, const VectorXd& upper,
@@ -91,8 +91,8 @@ class Phase {
 
   template <class F>
   Phase& set_mayer(F f) {
-    return set_mayer(make_scalar_boundary_function(name_ + ".mayer", num_states(),
-                                                   num_parameters_, std::move(f)));
+    return set_mayer(make_scalar_boundary_function(name_ + ".mayer", num_states(), num_parameters_,
+                                                   std::move(f)));
   }
   Phase& set_mayer(ad::VectorFunction f);
 
@@ -137,8 +137,7 @@ class Phase {
   void check_size(const char* what, Index got, Index expected) const;
   void check_bounds(const char* what, const VectorXd& lower, const VectorXd& upper,
                     const std::vector<std::string>& names) const;
-  void check_function(const char* what, const ad::VectorFunction& f, int inputs,
-                      int outputs) const;
+  void check_function(const char* what, const ad::VectorFunction& f, int inputs, int outputs) const;
 
   std::string name_;
   std::vector<std::string> state_names_;

@@ -40,9 +40,9 @@ class Problem {
                        const VectorXd& upper, F f) {
     check_phase_index(phase_a);
     check_phase_index(phase_b);
-    auto fn = make_linkage_function(name, phases_[phase_a].num_states(),
-                                    phases_[phase_b].num_states(), num_parameters(),
-                                    static_cast<int>(lower.size()), std::move(f));
+    auto fn =
+        make_linkage_function(name, phases_[phase_a].num_states(), phases_[phase_b].num_states(),
+                              num_parameters(), static_cast<int>(lower.size()), std::move(f));
     return add_linkage(phase_a, phase_b, std::move(name), lower, upper, std::move(fn));
   }
   Problem& add_linkage(int phase_a, int phase_b, std::string name, const VectorXd& lower,

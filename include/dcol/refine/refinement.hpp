@@ -8,8 +8,9 @@
 // I = ceil((e / (safety * tol))^(1 / (q - r))) - 1, 1 <= I <= max_insert.
 // Intervals whose constraint violation between the nodes exceeds `violation_tolerance`, or whose
 // optimality estimate exceeds `optimality_tolerance` (1 + |J|), are split too (by one point, or
-// by the order formula applied to the optimality estimate). Coarse-to-fine across schemes: with `trapezoidal_first`, round 0 uses the trapezoidal
-// scheme on the initial mesh, and the rounds after it the requested scheme.
+// by the order formula applied to the optimality estimate). Coarse-to-fine across schemes: with
+// `trapezoidal_first`, round 0 uses the trapezoidal scheme on the initial mesh, and the rounds
+// after it the requested scheme.
 #pragma once
 
 #include <string>
@@ -50,7 +51,7 @@ struct RefinementRound {
 };
 
 struct RefinementResult {
-  solution::Solution solution;  // the last round's
+  solution::Solution solution;            // the last round's
   std::vector<PhaseEstimates> estimates;  // of the last round's solution
   std::vector<RefinementRound> history;
   bool converged = false;
@@ -69,13 +70,13 @@ RefinementResult solve_with_refinement(const ocp::Problem& problem, const SolveO
 // every interval meets the tolerance. `parent` and `inserted` carry, per interval, where it came
 // from in the previous step and how many points were inserted there (for the order reduction).
 struct MeshHistory {
-  std::vector<int> parent;         // per interval: index in the previous mesh, -1 for the first
-  std::vector<int> inserted;       // per interval: points inserted into its parent
+  std::vector<int> parent;    // per interval: index in the previous mesh, -1 for the first
+  std::vector<int> inserted;  // per interval: points inserted into its parent
   std::vector<double> parent_error;
 };
-transcription::Mesh refine_mesh(const transcription::Mesh& mesh,
-                                const PhaseEstimates& estimates, transcription::Scheme scheme,
-                                const RefinementOptions& options, const MeshHistory& history,
-                                MeshHistory& next, double objective_scale = 1.0);
+transcription::Mesh refine_mesh(const transcription::Mesh& mesh, const PhaseEstimates& estimates,
+                                transcription::Scheme scheme, const RefinementOptions& options,
+                                const MeshHistory& history, MeshHistory& next,
+                                double objective_scale = 1.0);
 
 }  // namespace dcol::refine

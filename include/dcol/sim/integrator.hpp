@@ -32,9 +32,9 @@ namespace dcol::sim {
 struct IntegratorOptions {
   double relative_tolerance = 1e-8;
   double absolute_tolerance = 1e-10;
-  double initial_step = 0.0;  // 0: chosen from the initial state and derivative
-  double max_step = 0.0;      // 0: unbounded
-  long max_steps = 1000000;   // accepted plus rejected steps
+  double initial_step = 0.0;         // 0: chosen from the initial state and derivative
+  double max_step = 0.0;             // 0: unbounded
+  long max_steps = 1000000;          // accepted plus rejected steps
   std::vector<double> breakpoints;   // any order; those outside (t0, tf) are ignored
   std::vector<double> output_times;  // nondecreasing, within [t0, tf]; empty: t0 and tf
 };
@@ -45,7 +45,7 @@ struct IntegrationStats {
   long accepted_steps = 0;
   long rejected_steps = 0;
   long rhs_evaluations = 0;
-  long segments = 0;  // restarts + 1
+  long segments = 0;                                               // restarts + 1
   double smallest_step = std::numeric_limits<double>::infinity();  // accepted steps only
   double largest_step = 0.0;
 };
@@ -124,7 +124,8 @@ IntegrationResult integrate(Rhs&& rhs, const Eigen::VectorXd& x0, double t0, dou
   std::size_t next_output = 0;
   auto record = [&](double t, const State& x) {
     result.times.push_back(t);
-    result.states.col(static_cast<Index>(next_output)) = Eigen::Map<const Eigen::VectorXd>(x.data(), n);
+    result.states.col(static_cast<Index>(next_output)) =
+        Eigen::Map<const Eigen::VectorXd>(x.data(), n);
     ++next_output;
   };
 
@@ -132,13 +133,12 @@ IntegrationResult integrate(Rhs&& rhs, const Eigen::VectorXd& x0, double t0, dou
   double t = t0;
   while (next_output < outputs.size() && outputs[next_output] <= t0) record(t0, x);
 
-  auto stepper = options.max_step > 0.0
-                     ? odeint::make_controlled(options.absolute_tolerance,
-                                               options.relative_tolerance, options.max_step,
-                                               odeint::runge_kutta_dopri5<State>())
-                     : odeint::make_controlled(options.absolute_tolerance,
-                                               options.relative_tolerance,
-                                               odeint::runge_kutta_dopri5<State>());
+  auto stepper =
+      options.max_step > 0.0
+          ? odeint::make_controlled(options.absolute_tolerance, options.relative_tolerance,
+                                    options.max_step, odeint::runge_kutta_dopri5<State>())
+          : odeint::make_controlled(options.absolute_tolerance, options.relative_tolerance,
+                                    odeint::runge_kutta_dopri5<State>());
   double dt = options.initial_step;
   double a = t0;
   int segment = 0;

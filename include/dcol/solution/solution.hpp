@@ -13,14 +13,24 @@ namespace dcol::solution {
 // The comparison of the collocated states with a re-integration of the dynamics (simulation.hpp).
 struct SimulationCheck {
   bool done = false;
-  bool integrated = false;      // false: the integrator failed (message says why)
-  double max_deviation = 0.0;   // max over phases, states and sample times of |x_sim - x|
-  double max_relative = 0.0;    // the same, each state divided by 1 + its largest |x|
-  double final_deviation = 0.0; // max |x_sim(tf) - x(tf)| over the phases' ends
+  bool integrated = false;       // false: the integrator failed (message says why)
+  double max_deviation = 0.0;    // max over phases, states and sample times of |x_sim - x|
+  double max_relative = 0.0;     // the same, each state divided by 1 + its largest |x|
+  double final_deviation = 0.0;  // max |x_sim(tf) - x(tf)| over the phases' ends
   int phase = 0;
-  std::string state;            // where the largest deviation occurs
+  std::string state;  // where the largest deviation occurs
   double time = 0.0;
   std::string message;
+};
+
+// A constraint's smallest margin (distance to the nearer bound, negative when violated) over a
+// dense sampling of the trajectory, and over the nodes alone.
+struct ConstraintMargin {
+  std::string name;  // "path 'wall'", "path 'g'[1]", "state 'x' bounds", "control 'u' bounds"
+  int phase = 0;
+  double min_margin = 0.0;
+  double time = 0.0;  // where the smallest margin occurs
+  double min_margin_nodes = 0.0;
 };
 
 struct Solution {
@@ -37,6 +47,8 @@ struct Solution {
   VectorXd parameters;
   nlp::StartPoint nlp;  // the NLP's x and multipliers in the transcription's layout
   SimulationCheck simulation;
+  // Smallest margins of path constraints and bounds between the nodes (constraint_check.hpp).
+  std::vector<ConstraintMargin> margins;
   VectorXd linkage_multipliers;
   // Multipliers of the bounds on t0 and tf per phase and on the parameters (z_L - z_U).
   std::vector<Eigen::Vector4d> time_bound_multipliers;  // (z_L t0, z_U t0, z_L tf, z_U tf)

@@ -17,7 +17,11 @@ const char* to_string(Scheme scheme);
 // Accepts "trapezoidal", "hermite-simpson" (separated), "hermite-simpson-compressed";
 // throws InputError otherwise.
 Scheme parse_scheme(const std::string& name);
-inline bool has_midpoints(Scheme s) { return s != Scheme::kTrapezoidal; }
-inline int scheme_order(Scheme s) { return s == Scheme::kTrapezoidal ? 2 : 4; }
+inline bool has_midpoints(Scheme s) {
+  return s != Scheme::kTrapezoidal;
+}
+inline int scheme_order(Scheme s) {
+  return s == Scheme::kTrapezoidal ? 2 : 4;
+}
 
 }  // namespace dcol::transcription

@@ -1,0 +1,95 @@
+// Continuation (a sequence of warm-started solves) and the dense check of constraints between
+// the nodes.
+#include <gtest/gtest.h>
+
+#include "dcol/continuation.hpp"
+#include "dcol/models/validation.hpp"
+#include "dcol/solution/constraint_check.hpp"
+
+namespace {
+
+using dcol::ContinuationStage;
+using dcol::VectorXd;
+using dcol::transcription::Mesh;
+using dcol::transcription::Scheme;
+
+dcol::SolveOptions hs(int n) {
+  dcol::SolveOptions o;
+  o.grid = {Scheme::kHermiteSimpsonSeparated, Mesh::uniform(n)};
+  return o;
+}
+
+// Minimum energy for x'' = u, |u| <= 1, rest to rest over distance 1, with final time tf.
+dcol::ocp::Problem energy(double tf) {
+  auto p = dcol::models::double_integrator_min_energy();
+  p.phase(0).set_control_bounds(VectorXd::Constant(1, -1.0), VectorXd::Constant(1, 1.0));
+  p.phase(0).set_final_time(tf);
+  return p;
+}
+
+TEST(Continuation, EnergyStepsDownThenMinimumTime) {
+  std::vector<ContinuationStage> stages;
+  for (double tf : {4.0, 3.0, 2.5})
+    stages.push_back({"energy tf=" + std::to_string(tf), energy(tf), hs(20), {}, true});
+  ContinuationStage time{
+      "minimum time", dcol::models::double_integrator_min_time(), hs(20), {}, false};
+  stages.push_back(time);
+  const auto r = dcol::solve_continuation(stages);
+  ASSERT_TRUE(r.succeeded) << r.message;
+  ASSERT_EQ(r.stages.size(), 4u);
+  // 1/2 int u^2 with u = a - b t reaching distance 1 in tf: J = 6 / tf^3 (bounds inactive).
+  EXPECT_NEAR(r.stages[0].solution.objective, 6.0 / 64.0, 1e-8);
+  EXPECT_NEAR(r.stages[1].solution.objective, 6.0 / 27.0, 1e-8);
+  EXPECT_NEAR(r.final_solution().objective, 2.0, 1e-6);
+  EXPECT_EQ(r.total_iterations(), [&] {
+    int n = 0;
+    for (const auto& s : r.stages) n += s.solution.iterations;
+    return n;
+  }());
+  EXPECT_GT(r.total_seconds(), 0.0);
+  EXPECT_TRUE(r.final_solution().simulation.done);
+  EXPECT_FALSE(r.stages[0].solution.simulation.done);  // only the last stage is verified
+}
+
+TEST(Continuation, StopsAtTheFirstFailingStageAndNamesIt) {
+  std::vector<ContinuationStage> stages;
+  stages.push_back({"feasible", energy(3.0), hs(10), {}, true});
+  stages.push_back({"too fast", energy(1.0), hs(10), {}, true});  // needs |u| = 6 > 1
+  stages.push_back({"never reached", energy(3.0), hs(10), {}, true});
+  const auto r = dcol::solve_continuation(stages);
+  EXPECT_FALSE(r.succeeded);
+  ASSERT_EQ(r.stages.size(), 2u);
+  EXPECT_NE(r.message.find("'too fast'"), std::string::npos) << r.message;
+  EXPECT_THROW(dcol::solve_continuation({}), dcol::InputError);
+}
+
+TEST(Continuation, StagesCanRefine) {
+  dcol::refine::RefinementOptions ro;
+  ro.tolerance = 1e-8;
+  std::vector<ContinuationStage> stages;
+  stages.push_back({"coarse", dcol::models::brachistochrone(), hs(6), {}, true});
+  stages.push_back({"refined", dcol::models::brachistochrone(), hs(6), ro, true});
+  const auto r = dcol::solve_continuation(stages);
+  ASSERT_TRUE(r.succeeded) << r.message;
+  EXPECT_FALSE(r.stages[1].refinement.empty());
+  EXPECT_EQ(r.stages[1].refinement_stop, "tolerance met");
+}
+
+TEST(ConstraintCheck, ViolationsBetweenNodesAreVisible) {
+  // Bryson-Denham on a coarse mesh: the state bound x <= 1/9 holds at the points but the cubic
+  // bulges above it near the junctions.
+  const auto s = dcol::solve(dcol::models::bryson_denham(), hs(7));
+  ASSERT_TRUE(s.succeeded());
+  const auto margins = dcol::solution::check_constraints(dcol::models::bryson_denham(), s, 50);
+  ASSERT_EQ(margins.size(), 1u);
+  EXPECT_EQ(margins[0].name, "state 'x' bounds");
+  EXPECT_GT(margins[0].min_margin_nodes, -1e-7);
+  EXPECT_LT(margins[0].min_margin, -1e-5);
+  EXPECT_GT(margins[0].time, 0.0);
+  EXPECT_LT(margins[0].time, 1.0);
+  // solve() reports the same check in the solution.
+  ASSERT_EQ(s.margins.size(), 1u);
+  EXPECT_LT(s.margins[0].min_margin, 0.0);
+}
+
+}  // namespace

@@ -12,6 +12,7 @@ add_library(dcol SHARED
   seed/pseudo_return.cpp
   seed/return_family.cpp
   seed/trajectory.cpp
+  models/shuttle_arm.cpp
   ocp/phase.cpp
   ocp/problem.cpp
   transcription/mesh.cpp

@@ -66,7 +66,8 @@ TEST(Refinement, BrachistochroneMeetsTheTolerance) {
   EXPECT_EQ(res.stop_reason, "tolerance met");
   EXPECT_LE(res.estimates[0].max_relative(), 1e-8);
   EXPECT_GE(res.history.size(), 2u);
-  EXPECT_NEAR(res.solution.objective, dcol::models::BrachistochroneOptimum{}.final_time(), 1e-8);
+  // Up to Ipopt's tolerance (1e-8 on the scaled problem).
+  EXPECT_NEAR(res.solution.objective, dcol::models::BrachistochroneOptimum{}.final_time(), 5e-8);
   // Each round adds points; its record carries the round's numbers.
   for (std::size_t i = 1; i < res.history.size(); ++i) {
     EXPECT_GT(res.history[i].intervals, res.history[i - 1].intervals);

@@ -861,14 +861,11 @@ void Transcription::Impl::compute_scaling() {
         }
       }
     }
-    if (pl.t0 >= 0) {
-      x_scale[pl.t0] = 1.0 / typical(0.0, phase.initial_time().lower, phase.initial_time().upper,
-                                     std::abs(v0[pl.t0]));
-    }
-    if (pl.tf >= 0) {
-      x_scale[pl.tf] = 1.0 / typical(0.0, phase.final_time().lower, phase.final_time().upper,
-                                     std::abs(v0[pl.tf]));
-    }
+    // Time bounds are often loose (a final time in [0.1, 100] for a 2-s manoeuvre): the guessed
+    // duration is the better typical size (measured: 36 -> 11 iterations on the brachistochrone).
+    const double duration = std::abs(phase.final_time().guess - phase.initial_time().guess);
+    if (pl.t0 >= 0) x_scale[pl.t0] = 1.0 / std::max({duration, std::abs(v0[pl.t0]), 1e-12});
+    if (pl.tf >= 0) x_scale[pl.tf] = 1.0 / std::max({duration, std::abs(v0[pl.tf]), 1e-12});
   }
   for (int i = 0; i < layout.num_parameters; ++i) {
     const auto& p = problem.parameters()[i];

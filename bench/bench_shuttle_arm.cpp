@@ -1,0 +1,77 @@
+// Cost of the shuttle-arm dynamics at one point, as the transcription uses it: f(x, u) in double,
+// its Jacobian and the Hessian of lambda^T f through make_ad_function (the optimal-control
+// layer's point layout z = [x (12), u (3), t]).
+#include <benchmark/benchmark.h>
+
+#include <Eigen/Core>
+
+#include "dcol/ad/function.hpp"
+#include "dcol/models/shuttle_arm.hpp"
+
+namespace {
+
+using dcol::VecIn;
+using dcol::VecOut;
+
+struct PointFunction {
+  dcol::models::ShuttleArm arm;
+  template <class T>
+  void operator()(const VecIn<T>& z, VecOut<T>& out) const {
+    const VecIn<T> x(z.data(), 12), u(z.data() + 12, 3), p(z.data() + 15, 0);
+    arm(x, u, p, z[15], out);
+  }
+};
+
+Eigen::VectorXd point() {
+  Eigen::VectorXd z(16);
+  z << 0.01, -0.02, 0.03, 0.9, 0.4683, 2.0, 1e-3, -2e-3, 1e-3, 0.02, -0.01, 0.03, 300.0, -500.0,
+      700.0, 10.0;
+  return z;
+}
+
+void BM_DynamicsDouble(benchmark::State& state) {
+  const dcol::models::ShuttleArm arm;
+  const Eigen::VectorXd z = point();
+  Eigen::VectorXd dx(12);
+  const VecIn<double> x(z.data(), 12), u(z.data() + 12, 3), p(z.data() + 15, 0);
+  VecOut<double> out(dx.data(), 12);
+  for (auto _ : state) {
+    arm(x, u, p, z[15], out);
+    benchmark::DoNotOptimize(dx.data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_DynamicsDouble);
+
+void BM_Jacobian(benchmark::State& state) {
+  const auto f =
+      dcol::ad::make_ad_function("shuttle_arm", 16, 12, PointFunction{dcol::models::ShuttleArm()});
+  auto ws = f.make_workspace();
+  const Eigen::VectorXd z = point();
+  Eigen::VectorXd out(12), jac(f.jacobian_pattern().size());
+  for (auto _ : state) {
+    f.jacobian(ws, z.data(), out.data(), jac.data());
+    benchmark::DoNotOptimize(jac.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["nonzeros"] = static_cast<double>(jac.size());
+}
+BENCHMARK(BM_Jacobian);
+
+void BM_HessianOfLagrangian(benchmark::State& state) {
+  const auto f =
+      dcol::ad::make_ad_function("shuttle_arm", 16, 12, PointFunction{dcol::models::ShuttleArm()});
+  auto ws = f.make_workspace();
+  const Eigen::VectorXd z = point();
+  Eigen::VectorXd lambda = Eigen::VectorXd::LinSpaced(12, -1.0, 1.0);
+  Eigen::VectorXd hess(f.hessian_pattern().size());
+  for (auto _ : state) {
+    f.hessian(ws, z.data(), lambda.data(), hess.data());
+    benchmark::DoNotOptimize(hess.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["nonzeros"] = static_cast<double>(hess.size());
+}
+BENCHMARK(BM_HessianOfLagrangian);
+
+}  // namespace

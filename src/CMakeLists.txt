@@ -12,7 +12,12 @@ add_library(dcol SHARED
   seed/pseudo_return.cpp
   seed/return_family.cpp
   seed/trajectory.cpp
+  seed/guess.cpp
+  seed/projection.cpp
+  seed/joint_bounds.cpp
+  seed/rest_to_rest.cpp
   models/shuttle_arm.cpp
+  models/shuttle_problems.cpp
   ocp/phase.cpp
   ocp/problem.cpp
   transcription/mesh.cpp
@@ -29,7 +34,15 @@ add_library(dcol SHARED
   refine/error_estimates.cpp
   refine/refinement.cpp
   io/expression.cpp
+  io/expression_function.cpp
+  io/model_registry.cpp
+  io/problem_file.cpp
+  io/result_file.cpp
+  io/trajectory_table.cpp
   geometry/fcl_distance.cpp
+  geometry/body_shape.cpp
+  geometry/body_distance.cpp
+  models/shuttle_hull.cpp
 )
 add_library(dcol::dcol ALIAS dcol)
 target_include_directories(dcol PUBLIC
@@ -42,5 +55,7 @@ target_link_libraries(dcol
   PRIVATE dcol_warnings PkgConfig::IPOPT yaml-cpp Boost::headers)
 # FCL stays private: no public header includes it (geometry/fcl_distance.hpp is a pimpl).
 target_link_libraries(dcol PRIVATE fcl)
+# SuiteSparse stays private: seed/projection.cpp uses Eigen's CHOLMOD and SPQR support modules.
+target_link_libraries(dcol PRIVATE SuiteSparse::spqr SuiteSparse::cholmod)
 install(FILES ${PROJECT_BINARY_DIR}/include/dcol/core/version.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/dcol/core)

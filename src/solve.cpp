@@ -52,6 +52,8 @@ solution::Solution extract_solution(const Transcription& nlp, const nlp::SolveRe
     t.tf = pl.tf >= 0 ? x[pl.tf] : pl.tf_fixed;
     t.state_names = phase.state_names();
     t.control_names = phase.control_names();
+    t.control_lower = phase.control_lower();
+    t.control_upper = phase.control_upper();
     const int nx = pl.num_states, nu = pl.num_controls, n = pl.mesh.intervals();
     t.states.resize(nx, n + 1);
     t.controls.resize(nu, n + 1);

@@ -25,8 +25,25 @@ dcol_add_test(adjoints)
 dcol_add_test(refinement)
 dcol_add_test(continuation)
 dcol_add_test(expression)
+# Problem files and the dcol command-line tool (in-process through dcol_cli_core, and the binary).
+dcol_add_test(problem_file)
+target_compile_definitions(test_problem_file PRIVATE DCOL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+foreach(t cli cli_fuzz)
+  dcol_add_test(${t})
+  target_link_libraries(test_${t} PRIVATE dcol_cli_core)
+  target_compile_definitions(test_${t} PRIVATE DCOL_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+                             DCOL_CLI_BINARY="$<TARGET_FILE:dcol_cli>")
+  add_dependencies(test_${t} dcol_cli)
+endforeach()
+add_subdirectory(cli)
 dcol_add_test(geometry)
 dcol_add_test(fcl_distance)
+dcol_add_test(body_distance)
+dcol_add_test(shuttle_hull)
+dcol_add_test(seed_guess)
+dcol_add_test(seed_projection)
+dcol_add_test(seed_manipulator)
+dcol_add_test(planar_obstacles)
 
 # The exported CMake package, used by a downstream project.
 add_test(NAME package_downstream

@@ -113,6 +113,9 @@ TEST(Refinement, HypersensitiveResolvesBothBoundaryLayers) {
 TEST(Refinement, MinimumTimeRefinesAroundTheSwitch) {
   RefinementOptions r;
   r.tolerance = 1e-7;
+  // The ODE error alone is small on the switching interval (a linear ramp is a consistent, if
+  // suboptimal, trajectory); the optimality estimate's complementarity term sees the switch.
+  r.optimality_tolerance = 1e-6;
   auto o = start(Scheme::kHermiteSimpsonSeparated, 15);  // odd: the switch is not on a node
   const auto res =
       dcol::refine::solve_with_refinement(dcol::models::double_integrator_min_time(), o, r);

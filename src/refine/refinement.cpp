@@ -109,6 +109,8 @@ RefinementResult solve_with_refinement(const ocp::Problem& problem, const SolveO
     SolveOptions o = options;
     o.grids = grids;
     o.verify_by_simulation = false;  // once, for the final solution
+    // Later rounds continue the same problem: its multipliers always carry over.
+    if (round > 0) o.warm_start_multipliers = true;
     o.check_between_nodes = false;
     for (std::size_t ph = 0; ph < grids.size(); ++ph) {
       o.grids[ph].scheme =

@@ -48,15 +48,25 @@ VectorXd PhaseTrajectory::state_rate(double t) const {
 }
 
 VectorXd PhaseTrajectory::control(double t) const {
+  VectorXd u = scheme_control(t);
+  if (control_lower.size() == u.size()) u = u.cwiseMax(control_lower).cwiseMin(control_upper);
+  return u;
+}
+
+VectorXd PhaseTrajectory::scheme_control(double t) const {
   double s = 0.0;
   const int k = locate(t, s);
   const auto ua = controls.col(k), ub = controls.col(k + 1);
+  VectorXd u;
   if (scheme == Scheme::kHermiteSimpsonSeparated) {
     const auto um = mid_controls.col(k);
     // Lagrange basis on s = 0, 1/2, 1.
-    return (2 * s - 1) * (s - 1) * ua + 4 * s * (1 - s) * um + s * (2 * s - 1) * ub;
+    u = (2 * s - 1) * (s - 1) * ua + 4 * s * (1 - s) * um + s * (2 * s - 1) * ub;
+  } else {
+    u = (1 - s) * ua + s * ub;
   }
-  return (1 - s) * ua + s * ub;
+  if (control_lower.size() == u.size()) u = u.cwiseMax(control_lower).cwiseMin(control_upper);
+  return u;
 }
 
 VectorXd PhaseTrajectory::costate(double t) const {

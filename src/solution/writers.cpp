@@ -57,6 +57,8 @@ void write_json(std::ostream& out, const Solution& s) {
     w.field("mesh", p.mesh.nodes());
     w.field("state_names", p.state_names);
     w.field("control_names", p.control_names);
+    w.field("control_lower", p.control_lower);
+    w.field("control_upper", p.control_upper);
     w.key("states").rows(p.states);
     w.key("controls").rows(p.controls);
     w.key("derivatives").rows(p.derivatives);
@@ -170,6 +172,14 @@ Solution read_json(const std::string& path) {
       fail(path, ph, "states, controls and derivatives need one column per mesh node");
     }
     if (nu == 0) p.controls.resize(0, nodes);
+    // Optional: older files have no control bounds.
+    if (ph["control_lower"].IsDefined() && ph["control_upper"].IsDefined()) {
+      p.control_lower = vector(path, ph["control_lower"]);
+      p.control_upper = vector(path, ph["control_upper"]);
+      if (p.control_lower.size() != nu || p.control_upper.size() != nu) {
+        fail(path, ph, "control bounds need one entry per control");
+      }
+    }
     if (p.scheme != transcription::Scheme::kTrapezoidal) {
       p.mid_states = matrix(path, need(path, ph, "mid_states"), nx);
       p.mid_controls =

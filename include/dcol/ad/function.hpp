@@ -109,6 +109,18 @@ inline int capacity_for(int n) {
   return 32;
 }
 
+// A functor may declare `static constexpr int kAdCapacity = N;`: the number of inputs that can
+// carry derivatives (those it depends on). Only that capacity is then compiled, which keeps
+// large models quick to build, and no slots are wasted on rounding up.
+template <class F, class = void>
+struct CapacityHint {
+  static constexpr int value = 0;
+};
+template <class F>
+struct CapacityHint<F, std::void_t<decltype(F::kAdCapacity)>> {
+  static constexpr int value = F::kAdCapacity;
+};
+
 template <class Visitor>
 decltype(auto) with_capacity(int capacity, Visitor&& visit) {
   switch (capacity) {
@@ -181,12 +193,12 @@ class AdFunction final : public FunctionImpl {
     auto ws = std::make_unique<AdWorkspace>();
     const int n = num_inputs_, m = num_outputs_;
     if (!jac_columns_.empty()) {
-      with_capacity(jac_capacity_, [&](auto c) {
+      dispatch(jac_capacity_, [&](auto c) {
         ws->jac = std::make_unique<JacobianBuffersOf<decltype(c)::value>>(n, m);
       });
     }
     if (!hess_inputs_.empty()) {
-      with_capacity(hess_capacity_, [&](auto c) {
+      dispatch(hess_capacity_, [&](auto c) {
         ws->hess = std::make_unique<HessianBuffersOf<decltype(c)::value>>(n, m);
       });
     }
@@ -203,18 +215,30 @@ class AdFunction final : public FunctionImpl {
       eval(ws, z, out);
       return;
     }
-    with_capacity(jac_capacity_,
-                  [&](auto c) { jacobian_with<decltype(c)::value>(ws, z, out, jac); });
+    dispatch(jac_capacity_, [&](auto c) { jacobian_with<decltype(c)::value>(ws, z, out, jac); });
   }
 
   void hessian(FunctionWorkspace& ws, const double* z, const double* weights,
                double* hess) const override {
     if (hess_inputs_.empty()) return;
-    with_capacity(hess_capacity_,
-                  [&](auto c) { hessian_with<decltype(c)::value>(ws, z, weights, hess); });
+    dispatch(hess_capacity_,
+             [&](auto c) { hessian_with<decltype(c)::value>(ws, z, weights, hess); });
   }
 
  private:
+  static constexpr int kHint = CapacityHint<F>::value;
+
+  template <class Visitor>
+  static void dispatch(int capacity, Visitor&& visit) {
+    if constexpr (kHint > 0) {
+      (void)capacity;
+      visit(std::integral_constant<int, kHint>{});
+    } else {
+      with_capacity(capacity, visit);
+    }
+  }
+  static int capacity_of(int n) { return kHint > 0 ? kHint : capacity_for(n); }
+
   template <class T>
   void call(const T* z, T* out) const {
     VecIn<T> zin(z, num_inputs_);
@@ -267,7 +291,7 @@ class AdFunction final : public FunctionImpl {
     for (int j = 0; j < num_inputs_; ++j) {
       if (slot[j] == 0) jac_columns_.push_back(j);
     }
-    jac_capacity_ = capacity_for(static_cast<int>(jac_columns_.size()));
+    jac_capacity_ = capacity_of(static_cast<int>(jac_columns_.size()));
     const int chunks = (static_cast<int>(jac_columns_.size()) + jac_capacity_ - 1) / jac_capacity_;
     jac_entries_by_chunk_.assign(chunks, {});
     std::vector<int> position(num_inputs_, -1);
@@ -292,8 +316,9 @@ class AdFunction final : public FunctionImpl {
     }
     const int count = static_cast<int>(hess_inputs_.size());
     if (count == 0) return;
-    hess_capacity_ = capacity_for(count);
-    const int chunk = count <= kMaxHessianCapacity ? kMaxHessianCapacity : kMaxHessianCapacity / 2;
+    hess_capacity_ = capacity_of(count);
+    const int full = kHint > 0 ? kHint : kMaxHessianCapacity;
+    const int chunk = count <= full ? full : full / 2;
     const int chunks = (count + chunk - 1) / chunk;
     auto pass_of = [&](int a, int b) {  // a <= b; chunk pairs in row-major order
       if (chunks == 1) return 0;

@@ -136,6 +136,9 @@ class ShuttleArm {
  public:
   static constexpr int kNumStates = shuttle_arm::kNumStates;
   static constexpr int kNumControls = shuttle_arm::kNumControls;
+  // The dynamics depend on 14 of the point function's 16 inputs (not on phi1, nor on time):
+  // automatic differentiation compiles that capacity only (ad/function.hpp).
+  static constexpr int kAdCapacity = 14;
 
   // Builds the multibody tree; throws InputError for non-physical parameters.
   explicit ShuttleArm(const ShuttleArmParameters& parameters = ShuttleArmParameters());

@@ -22,6 +22,7 @@ namespace dcol::ocp {
 
 template <class F>
 struct PointAdapter {
+  static constexpr int kAdCapacity = ad::detail::CapacityHint<F>::value;
   F f;
   int nx, nu, np;
   template <class T>
@@ -34,6 +35,7 @@ struct PointAdapter {
 
 template <class F>
 struct ScalarPointAdapter {
+  static constexpr int kAdCapacity = ad::detail::CapacityHint<F>::value;
   F f;
   int nx, nu, np;
   template <class T>
@@ -46,6 +48,7 @@ struct ScalarPointAdapter {
 
 template <class F>
 struct BoundaryAdapter {
+  static constexpr int kAdCapacity = ad::detail::CapacityHint<F>::value;
   F f;
   int nx, np;
   template <class T>
@@ -58,6 +61,7 @@ struct BoundaryAdapter {
 
 template <class F>
 struct ScalarBoundaryAdapter {
+  static constexpr int kAdCapacity = ad::detail::CapacityHint<F>::value;
   F f;
   int nx, np;
   template <class T>
@@ -70,6 +74,7 @@ struct ScalarBoundaryAdapter {
 
 template <class F>
 struct LinkageAdapter {
+  static constexpr int kAdCapacity = ad::detail::CapacityHint<F>::value;
   F f;
   int nx_a, nx_b, np;
   template <class T>

@@ -13,6 +13,7 @@
 // after it the requested scheme.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -30,7 +31,9 @@ struct RefinementOptions {
   double tolerance = 1e-6;
   Criterion criterion = Criterion::kRelativeError;
   double violation_tolerance = 1e-6;
-  double optimality_tolerance = 1e-6;  // relative to 1 + |J|; +infinity: not used
+  // Relative to 1 + |J|. Off by default: near bang-bang switches the estimate, a product of
+  // multiplier densities and slacks between the nodes, need not fall as the mesh is refined.
+  double optimality_tolerance = std::numeric_limits<double>::infinity();
   int max_rounds = 10;
   int max_intervals = 5000;  // per phase
   int max_insert = 5;        // per interval and round

@@ -2,7 +2,9 @@
 //  - trapezoidal: states quadratic (x' = f at both nodes' linear blend), controls linear;
 //  - separated Hermite-Simpson: states cubic Hermite, controls quadratic through the midpoint;
 //  - compressed Hermite-Simpson: states cubic Hermite, controls linear.
-// Times are absolute; queries outside [t0, tf] are clamped to the ends.
+// Times are absolute; queries outside [t0, tf] are clamped to the ends. Interpolated controls are
+// clamped to the control bounds when those are known: the NLP enforces them only at its points,
+// and a quadratic through a bang-bang switch would overshoot between them.
 #pragma once
 
 #include <string>
@@ -28,6 +30,8 @@ class PhaseTrajectory {
   MatrixXd derivatives;   // nx x (N + 1): f at the nodes
   MatrixXd mid_states;    // nx x N: Hermite-Simpson midpoint states (separated: variables)
   MatrixXd mid_controls;  // nu x N: separated: variables; compressed: node averages
+  VectorXd control_lower;  // bounds for the interpolant (empty: none)
+  VectorXd control_upper;
   // Estimates from the NLP's multipliers (adjoints.hpp); empty when there were none.
   MatrixXd costates;          // nx x (N + 1): lambda at the nodes
   VectorXd hamiltonian;       // N + 1: H = L + lambda^T f at the nodes
@@ -48,6 +52,8 @@ class PhaseTrajectory {
 
   VectorXd state(double t) const;
   VectorXd control(double t) const;
+  // The scheme's own control interpolant, not clamped: what the collocation equations integrate.
+  VectorXd scheme_control(double t) const;
   // The interpolant's time derivative (for defect estimates).
   VectorXd state_rate(double t) const;
   void sample(const VectorXd& times, MatrixXd& states_out, MatrixXd& controls_out) const;

@@ -1,0 +1,78 @@
+// The commands behind cli::run, each on its parsed arguments. Internal to the CLI layer.
+#pragma once
+
+#include <optional>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "cli.hpp"
+#include "dcol/io/problem_file.hpp"
+
+namespace dcol::cli {
+
+// Wrong arguments: reported with a pointer to the command's --help, exit code kBadInput.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct Verbosity {
+  bool quiet = false;
+  bool verbose = false;
+};
+
+// Overrides of the problem file's grids and solver options from the command line.
+struct Overrides {
+  std::optional<std::string> scheme;
+  std::optional<int> intervals;
+  std::optional<double> tolerance;
+  std::optional<int> max_iterations;
+  std::vector<std::pair<std::string, std::string>> ipopt;  // name, value as typed
+};
+
+struct SolveArgs {
+  std::string file;
+  std::string output;  // empty: the file's output folder
+  Overrides overrides;
+  bool no_plots = false;
+  Verbosity verbosity;
+};
+
+struct CheckArgs {
+  std::string file;
+  Overrides overrides;
+  double threshold = 1e-6;  // largest acceptable error of a derivative entry
+  int worst = 5;            // entries listed per kind
+  Verbosity verbosity;
+};
+
+struct PlotArgs {
+  std::string result;  // the result folder (or its result.json)
+  std::string output;  // empty: the result folder
+  Verbosity verbosity;
+};
+
+struct SimulateArgs {
+  std::string result;  // the result folder (or its result.json)
+  std::string output;  // empty: the result folder
+  double relative_tolerance = 1e-10;
+  double absolute_tolerance = 1e-12;
+  int samples_per_interval = 10;
+  Verbosity verbosity;
+};
+
+int solve_command(const SolveArgs& args, std::ostream& out, std::ostream& err);
+int check_command(const CheckArgs& args, std::ostream& out, std::ostream& err);
+int plot_command(const PlotArgs& args, std::ostream& out, std::ostream& err);
+int simulate_command(const SimulateArgs& args, std::ostream& out, std::ostream& err);
+
+// Applies the overrides to a parsed file; throws UsageError for values no problem accepts.
+void apply_overrides(const Overrides& overrides, io::ProblemFile& file);
+// "result.json" inside a folder, or the path itself when it names a file.
+std::string result_json_path(const std::string& result);
+std::string format_number(double v, int digits = 10);
+
+}  // namespace dcol::cli

@@ -1,0 +1,35 @@
+// The result folder of `dcol solve`: result.json (io::ResultFile with the CLI's sections),
+// trajectory.csv (io::TrajectoryTable with the state, control and path groups) and the PNG plots.
+// To report more, add a section or a column group in write_outputs (output.cpp); readers
+// (`dcol plot`, read_result_summary) list the groups from the result itself.
+#pragma once
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "dcol/io/problem_file.hpp"
+#include "dcol/solution/solution.hpp"
+
+namespace dcol::cli {
+
+struct OutputRequest {
+  std::string folder;
+  bool plots = true;  // false: no plots whatever the file asks
+  double parse_seconds = 0.0;
+  std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
+  std::string diagnosis;  // the explanation of an evaluation error, or empty
+  int exit_code = 0;
+};
+
+struct OutputReport {
+  std::string folder;
+  std::vector<std::string> files;  // names inside the folder
+  std::vector<std::string> notes;  // for stderr: trimmed samples, missing gnuplot, ...
+};
+
+// Throws InputError when the folder cannot be made or a file cannot be written.
+OutputReport write_outputs(const io::ProblemFile& file, const solution::Solution& solution,
+                           const OutputRequest& request);
+
+}  // namespace dcol::cli

@@ -1,0 +1,215 @@
+#include "plot.hpp"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "dcol/core/version.hpp"
+
+extern char** environ;
+
+namespace dcol::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ProgramRun {
+  bool started = false;
+  int status = -1;  // exit status, or 128 + signal
+};
+
+// Runs argv[0] (searched on the PATH) with stdin from /dev/null and stdout and stderr into
+// `log`, and waits for it.
+ProgramRun run_program(const std::vector<std::string>& argv, const std::string& log) {
+  ProgramRun run;
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  pid_t pid = 0;
+  const int rc = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) return run;
+  run.started = true;
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return run;
+  }
+  if (WIFEXITED(status)) {
+    run.status = WEXITSTATUS(status);
+    // posix_spawnp reports a missing program through the child on some C libraries.
+    if (run.status == 127) run.started = false;
+  } else if (WIFSIGNALED(status)) {
+    run.status = 128 + WTERMSIG(status);
+  }
+  return run;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<std::string> split_csv_line(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  std::istringstream in(line);
+  while (std::getline(in, cell, ',')) cells.push_back(cell);
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  return cells;
+}
+
+std::string quoted(const std::string& s) {  // a gnuplot double-quoted string
+  std::string r = "\"";
+  for (const char c : s) {
+    if (c == '"' || c == '\\') r += '\\';
+    r += c;
+  }
+  return r + "\"";
+}
+
+std::string single_quoted(const std::string& s) {  // a gnuplot single-quoted string
+  std::string r = "'";
+  for (const char c : s) {
+    r += c;
+    if (c == '\'') r += '\'';
+  }
+  return r + "'";
+}
+
+}  // namespace
+
+PlotOutcome make_plots(const PlotRequest& request) {
+  PlotOutcome outcome;
+  const char* env = std::getenv("DCOL_GNUPLOT");
+  const std::string gnuplot = env != nullptr && *env != '\0' ? env : "gnuplot";
+  std::error_code ec;
+  const fs::path folder = fs::absolute(request.folder, ec);
+  fs::create_directories(folder, ec);
+  const std::string log = (folder / "plots.log").string();
+
+  // Which terminal: pngcairo when this gnuplot has it, else the libgd png terminal.
+  const ProgramRun probe = run_program({gnuplot, "-e", "set terminal pngcairo"}, log);
+  if (!probe.started) {
+    std::remove(log.c_str());
+    outcome.message = "gnuplot was not found ('" + gnuplot +
+                      "'); no plots were made. Install "
+                      "gnuplot (Debian: gnuplot-nox) or set DCOL_GNUPLOT; the data is in " +
+                      request.csv;
+    return outcome;
+  }
+  outcome.gnuplot_found = true;
+  const std::string terminal = probe.status == 0 ? "pngcairo" : "png";
+
+  std::ifstream csv(request.csv);
+  std::string header_line;
+  if (!csv || !std::getline(csv, header_line)) {
+    outcome.message = "cannot read the trajectory table '" + request.csv + "'";
+    return outcome;
+  }
+  const std::vector<std::string> header = split_csv_line(header_line);
+  std::vector<std::string> phases;
+  for (std::string line; std::getline(csv, line);) {
+    const std::string phase = line.substr(0, line.find(','));
+    if (std::find(phases.begin(), phases.end(), phase) == phases.end()) phases.push_back(phase);
+  }
+  const fs::path csv_path = fs::absolute(request.csv, ec);
+  const std::string data =
+      csv_path.parent_path() == folder ? csv_path.filename().string() : csv_path.string();
+
+  std::ostringstream script;
+  script << "# Made by dcol " << kVersion << "; run `gnuplot plots.gp` in this folder to remake "
+         << "the images.\n"
+         << "set datafile separator \",\"\n"
+         << "set grid\n"
+         << "set xlabel \"t\"\n";
+  std::vector<std::string> files;
+  for (const auto& [group, columns] : request.groups) {
+    std::vector<std::pair<std::string, int>> present;  // name, 1-based column in the table
+    for (const std::string& c : columns) {
+      const auto it = std::find(header.begin(), header.end(), c);
+      if (it != header.end()) present.emplace_back(c, static_cast<int>(it - header.begin()) + 1);
+    }
+    if (present.empty()) continue;
+    const int n = static_cast<int>(present.size());
+    const int cols = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
+    const int rows = (n + cols - 1) / cols;
+    const std::string file = group + ".png";
+    script << "\nset terminal " << terminal << " size " << std::min(4000, 520 * cols) << ","
+           << std::min(4000, 60 + 340 * rows) << " noenhanced\n"
+           << "set output " << single_quoted(file) << "\n"
+           << "set multiplot layout " << rows << "," << cols << " title "
+           << quoted(request.title + ": " + group) << "\n";
+    if (phases.size() > 1) {
+      script << "set key outside bottom center horizontal\n";
+    } else {
+      script << "unset key\n";
+    }
+    for (const auto& [name, column] : present) {
+      script << "set title " << quoted(name) << "\nplot ";
+      if (phases.size() <= 1) {
+        script << single_quoted(data) << " skip 1 using 2:" << column << " with lines lw 2";
+      } else {
+        for (std::size_t p = 0; p < phases.size(); ++p) {
+          script << (p ? ", \\\n     " : "") << single_quoted(data)
+                 << " skip 1 using 2:(strcol(1) eq " << quoted(phases[p]) << " ? column(" << column
+                 << ") : NaN) with lines lw 2 title " << quoted(phases[p]);
+        }
+      }
+      script << "\n";
+    }
+    script << "unset multiplot\nunset output\n";
+    files.push_back((folder / file).string());
+  }
+  if (files.empty()) {
+    std::remove(log.c_str());
+    outcome.ok = true;
+    return outcome;
+  }
+  const std::string script_path = (folder / "plots.gp").string();
+  {
+    std::ofstream out(script_path);
+    out << script.str();
+    if (!out) {
+      outcome.message = "cannot write the plot script '" + script_path + "'";
+      return outcome;
+    }
+  }
+  const ProgramRun run =
+      run_program({gnuplot, "-e", "cd " + single_quoted(folder.string()), "plots.gp"}, log);
+  if (!run.started || run.status != 0) {
+    std::string text = read_text(log);
+    while (!text.empty() && text.back() == '\n') text.pop_back();
+    outcome.message = "gnuplot failed (exit status " + std::to_string(run.status) + ") on " +
+                      script_path + (text.empty() ? "" : ":\n" + text);
+    return outcome;
+  }
+  std::remove(log.c_str());
+  for (const std::string& f : files) {
+    if (!fs::is_regular_file(f, ec) || fs::file_size(f, ec) == 0) {
+      outcome.message = "gnuplot did not write " + f;
+      return outcome;
+    }
+  }
+  outcome.files = files;
+  outcome.ok = true;
+  return outcome;
+}
+
+}  // namespace dcol::cli

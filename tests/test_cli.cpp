@@ -1,0 +1,500 @@
+// The dcol command-line tool: every command in-process through cli::run (exit codes, messages,
+// the result folder's contents, overrides, progress and quiet output, plots with and without
+// gnuplot, the derivative check passing and failing, simulation, a result seeding another solve),
+// and the built binary itself for its exit codes.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "cli.hpp"
+#include "dcol/core/version.hpp"
+#include "dcol/io/model_registry.hpp"
+#include "dcol/io/problem_file.hpp"
+#include "dcol/io/result_file.hpp"
+#include "dcol/models/validation.hpp"
+#include "dcol/solution/writers.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+const std::string kData = DCOL_DATA_DIR;
+const std::string kBinary = DCOL_CLI_BINARY;
+
+struct CliRun {
+  int code = -1;
+  std::string out;
+  std::string err;
+};
+
+CliRun run(const std::vector<std::string>& args) {
+  std::ostringstream out, err;
+  CliRun r;
+  r.code = dcol::cli::run(args, out, err);
+  r.out = out.str();
+  r.err = err.str();
+  return r;
+}
+
+std::string temp_dir(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("dcol_test_cli_" + name);
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p.string();
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
+
+std::string problem(const std::string& name) {
+  return kData + "/problems/" + name;
+}
+
+int count_lines(const std::string& text) {
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
+
+// Restores an environment variable when the test ends.
+class ScopedEnv {
+ public:
+  ScopedEnv(const char* name, const char* value) : name_(name) {
+    const char* old = std::getenv(name);
+    had_ = old != nullptr;
+    if (had_) old_ = old;
+    setenv(name, value, 1);
+  }
+  ~ScopedEnv() {
+    if (had_) {
+      setenv(name_.c_str(), old_.c_str(), 1);
+    } else {
+      unsetenv(name_.c_str());
+    }
+  }
+
+ private:
+  std::string name_, old_;
+  bool had_ = false;
+};
+
+// ---- Usage ----------------------------------------------------------------------------------
+
+TEST(Cli, HelpForEveryCommand) {
+  const CliRun main = run({"--help"});
+  EXPECT_EQ(main.code, 0);
+  EXPECT_THAT(main.out, HasSubstr("solve FILE"));
+  EXPECT_THAT(main.out, HasSubstr("simulate RESULT"));
+  for (const std::string c : {"solve", "check", "plot", "simulate"}) {
+    const CliRun r = run({c, "--help"});
+    EXPECT_EQ(r.code, 0) << c;
+    EXPECT_THAT(r.out, HasSubstr("usage: dcol " + c)) << c;
+    EXPECT_THAT(r.out, HasSubstr("exit codes:")) << c;
+  }
+  EXPECT_EQ(run({"help", "check"}).out, run({"check", "--help"}).out);
+  const CliRun v = run({"--version"});
+  EXPECT_EQ(v.out, std::string("dcol ") + dcol::kVersion + "\n");
+}
+
+TEST(Cli, UsageErrorsExitWithTwo) {
+  const CliRun none = run({});
+  EXPECT_EQ(none.code, 2);
+  EXPECT_THAT(none.err, HasSubstr("usage: dcol COMMAND"));
+  const CliRun cmd = run({"solv", "x.yaml"});
+  EXPECT_EQ(cmd.code, 2);
+  EXPECT_THAT(cmd.err, HasSubstr("unknown command 'solv' (did you mean 'solve'?)"));
+  const CliRun opt = run({"solve", problem("brachistochrone.yaml"), "--interval", "4"});
+  EXPECT_EQ(opt.code, 2);
+  EXPECT_THAT(opt.err, HasSubstr("dcol solve: unknown option '--interval' (did you mean "
+                                 "'--intervals'?)"));
+  EXPECT_THAT(opt.err, HasSubstr("See `dcol solve --help`."));
+  EXPECT_EQ(run({"solve"}).code, 2);
+  EXPECT_THAT(run({"solve", "a.yaml", "b.yaml"}).err, HasSubstr("unexpected argument 'b.yaml'"));
+  EXPECT_THAT(run({"solve", "a.yaml", "--intervals", "0"}).err,
+              HasSubstr("option --intervals needs an integer between 1 and 100000, got '0'"));
+  EXPECT_THAT(run({"solve", "a.yaml", "--ipopt", "tol"}).err,
+              HasSubstr("--ipopt needs NAME=VALUE"));
+  EXPECT_THAT(run({"solve", "a.yaml", "-q", "-v"}).err, HasSubstr("exclude each other"));
+  const CliRun missing = run({"solve", "/nonexistent/p.yaml"});
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_THAT(missing.err, HasSubstr("/nonexistent/p.yaml: cannot open the problem file"));
+}
+
+// ---- solve ----------------------------------------------------------------------------------
+
+TEST(CliSolve, WritesTheResultFolder) {
+  const std::string dir = temp_dir("solve");
+  const std::string file = problem("brachistochrone.yaml");
+  const CliRun r = run({"solve", file, "-o", dir});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("brachistochrone: solved (solved), objective 1.7724538"));
+  EXPECT_THAT(r.out, HasSubstr("results in " + dir + ": result.json trajectory.csv"));
+  // Progress: a header and one line per iteration, on stderr.
+  EXPECT_THAT(r.err, HasSubstr(" iter      objective    inf_pr    inf_du        mu\n    0 "));
+
+  const auto s = dcol::solution::read_json(dir + "/result.json");
+  EXPECT_NEAR(s.objective, std::sqrt(dcol::models::kPi), 1e-8);
+  EXPECT_GE(count_lines(r.err), s.iterations + 2);
+  const std::string json = read_text(dir + "/result.json");
+  EXPECT_THAT(json, HasSubstr("\"version\": \"" + std::string(dcol::kVersion) + "\""));
+  EXPECT_THAT(json, HasSubstr("\"hash_algorithm\": \"FNV-1a-64\""));
+  EXPECT_THAT(json, HasSubstr("\"hash\": \"" + dcol::io::fnv1a64_hex(read_text(file)) + "\""));
+  EXPECT_THAT(json, HasSubstr("\"model\": \"brachistochrone\""));
+  EXPECT_THAT(json, HasSubstr("\"exit_code\": 0"));
+  EXPECT_THAT(json, HasSubstr("\"final_times\": [\n    1.77245385"));
+  EXPECT_THAT(json, HasSubstr("\"total_seconds\": "));
+  EXPECT_THAT(json, Not(HasSubstr("\"diagnosis\"")));
+  const auto summary = dcol::io::read_result_summary(dir + "/result.json");
+  EXPECT_EQ(summary.input_file, fs::absolute(file).lexically_normal().string());
+  EXPECT_EQ(summary.trajectory_file, "trajectory.csv");
+  ASSERT_EQ(summary.trajectory_columns.size(), 3u);
+  EXPECT_EQ(summary.trajectory_columns[0].second, (std::vector<std::string>{"x", "y", "v"}));
+
+  const std::string csv = read_text(dir + "/trajectory.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "phase,t,x,y,v,theta");
+  EXPECT_EQ(count_lines(csv), 1 + 40 * 10 + 1);
+  EXPECT_TRUE(fs::is_regular_file(dir + "/states.png"));
+  EXPECT_TRUE(fs::is_regular_file(dir + "/controls.png"));
+  EXPECT_FALSE(fs::exists(dir + "/path.png"));  // the model has no path constraints
+  EXPECT_TRUE(fs::is_regular_file(dir + "/plots.gp"));
+}
+
+TEST(CliSolve, QuietSilencesProgress) {
+  const std::string dir = temp_dir("quiet");
+  const CliRun r = run(
+      {"solve", problem("double_integrator_min_energy.yaml"), "-o", dir, "--quiet", "--no-plots"});
+  EXPECT_EQ(r.code, 0);
+  EXPECT_EQ(r.err, "");
+  EXPECT_THAT(r.out, HasSubstr("objective 6"));
+  EXPECT_FALSE(fs::exists(dir + "/states.png"));
+}
+
+TEST(CliSolve, VerboseDescribesTheProblem) {
+  const CliRun r = run({"solve", problem("two_phase_min_time.yaml"), "-o", temp_dir("verbose"),
+                        "--verbose", "--no-plots"});
+  EXPECT_EQ(r.code, 0);
+  EXPECT_THAT(r.err, HasSubstr("problem 'two_phase_min_time' (built-in model two_phase_min_time), "
+                               "2 phases"));
+  EXPECT_THAT(r.err, HasSubstr("phase 'brake': 2 states, 1 controls, 0 path constraints, "
+                               "hermite-simpson-compressed on 10 intervals"));
+}
+
+TEST(CliSolve, OverridesReachTheSolve) {
+  const std::string dir = temp_dir("overrides");
+  const CliRun r = run({"solve", problem("expressions/brachistochrone.yaml"), "-o", dir, "-q",
+                        "--no-plots", "--scheme", "trapezoidal", "--intervals", "10", "--tolerance",
+                        "1e-7", "--ipopt", "mu_strategy=adaptive", "--ipopt", "bound_push=0.001"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto s = dcol::solution::read_json(dir + "/result.json");
+  EXPECT_EQ(s.phases[0].scheme, dcol::transcription::Scheme::kTrapezoidal);
+  EXPECT_EQ(s.phases[0].mesh.intervals(), 10);
+  const std::string json = read_text(dir + "/result.json");
+  EXPECT_THAT(json, HasSubstr("\"tolerance\": 9.9999999999999995e-08"));
+  EXPECT_THAT(json, HasSubstr("\"mu_strategy\": \"adaptive\""));
+  EXPECT_THAT(json, HasSubstr("\"bound_push\": 0.001"));
+  EXPECT_THAT(run({"solve", problem("brachistochrone.yaml"), "--scheme", "simpson"}).err,
+              HasSubstr("--scheme: unknown scheme 'simpson'"));
+}
+
+TEST(CliSolve, NotConvergedExitsWithOneAndStillWrites) {
+  const std::string dir = temp_dir("maxiter");
+  const CliRun r = run({"solve", problem("brachistochrone.yaml"), "-o", dir, "-q", "--no-plots",
+                        "--max-iterations", "2"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_THAT(r.out, HasSubstr("NOT solved (maximum iterations reached)"));
+  EXPECT_THAT(read_text(dir + "/result.json"), HasSubstr("\"exit_code\": 1"));
+}
+
+TEST(CliSolve, RejectedIpoptOptionsAreBadInput) {
+  const CliRun cli = run({"solve", problem("brachistochrone.yaml"), "-o", temp_dir("ipopt1"), "-q",
+                          "--ipopt", "no_such_option=1"});
+  EXPECT_EQ(cli.code, 2);
+  EXPECT_THAT(cli.err, HasSubstr("--ipopt: Ipopt rejected option 'no_such_option' = '1'"));
+  const std::string dir = temp_dir("ipopt2");
+  write_text(dir + "/p.yaml", "model: bryson_denham\nsolver:\n  ipopt: {mu_strategy: sometimes}\n");
+  const CliRun file = run({"solve", dir + "/p.yaml", "-o", dir + "/out", "-q"});
+  EXPECT_EQ(file.code, 2);
+  EXPECT_THAT(file.err, HasSubstr(dir + "/p.yaml:3:24: Ipopt rejected option 'mu_strategy' = "
+                                        "'sometimes'"));
+}
+
+TEST(CliSolve, BadFilesAreReportedWithTheirPosition) {
+  const std::string dir = temp_dir("bad");
+  write_text(dir + "/p.yaml", "model: bryson_denham\ngrid: {intervls: 4}\n");
+  const CliRun r = run({"solve", dir + "/p.yaml"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr(dir + "/p.yaml:2:8: unknown key 'intervls' in 'grid' (did you mean "
+                                     "'intervals'?)"));
+  EXPECT_THAT(r.out, Not(HasSubstr("solved")));
+}
+
+TEST(CliSolve, EvaluationErrorsNameTheExpression) {
+  const std::string dir = temp_dir("nan");
+  write_text(dir + "/p.yaml", R"(name: nan
+phases:
+  - name: p
+    states: [x, v]
+    controls: [u]
+    definitions:
+      - r: sqrt(x - 2)
+    dynamics: {x: v, v: u + r}
+    objective: {lagrange: u^2}
+    time: {initial: 0, final: 1}
+    bounds: {initial: {x: 0, v: 0}, final: {x: 1, v: 0}}
+)");
+  const CliRun r = run({"solve", dir + "/p.yaml", "-o", dir + "/out", "-q", "--no-plots"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_THAT(r.out, HasSubstr("NOT solved (evaluation error)"));
+  EXPECT_THAT(r.out, HasSubstr(dir +
+                               "/p.yaml:8:25: phase 'p' dynamics of 'v' is not finite "
+                               "(phase 'p', node 0) at (x = 0, v = 0, u = 0, t = 0): definition "
+                               "'r' is nan: sqrt(-2) at column 1 of definition 'r' (definition "
+                               "at " +
+                               dir + "/p.yaml:7:12)"));
+  EXPECT_THAT(read_text(dir + "/out/result.json"),
+              HasSubstr("\"diagnosis\": \"" + dir + "/p.yaml:8:25"));
+}
+
+TEST(CliSolve, AResultSeedsAnotherSolve) {
+  const std::string dir = temp_dir("seed");
+  ASSERT_EQ(
+      run({"solve", problem("brachistochrone.yaml"), "-o", dir + "/first", "-q", "--no-plots"})
+          .code,
+      0);
+  const auto first = dcol::solution::read_json(dir + "/first/result.json");
+  write_text(dir + "/again.yaml",
+             read_text(problem("brachistochrone.yaml")) + "guess: {from: first}\n");
+  const CliRun r = run({"solve", dir + "/again.yaml", "-o", dir + "/second", "-q", "--no-plots"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto second = dcol::solution::read_json(dir + "/second/result.json");
+  EXPECT_NEAR(second.objective, first.objective, 1e-9);
+  EXPECT_LT(second.iterations, first.iterations);
+  EXPECT_THAT(read_text(dir + "/second/result.json"),
+              HasSubstr("\"guess_from\": \"" + dir + "/first/result.json\""));
+}
+
+TEST(CliSolve, MissingGnuplotStillWritesTheData) {
+  const ScopedEnv env("DCOL_GNUPLOT", "/nonexistent/gnuplot");
+  const std::string dir = temp_dir("nognuplot");
+  const CliRun r = run({"solve", problem("bryson_denham.yaml"), "-o", dir, "-q"});
+  EXPECT_EQ(r.code, 0);
+  EXPECT_THAT(r.err, HasSubstr("gnuplot was not found ('/nonexistent/gnuplot'); no plots were "
+                               "made"));
+  EXPECT_TRUE(fs::is_regular_file(dir + "/result.json"));
+  EXPECT_TRUE(fs::is_regular_file(dir + "/trajectory.csv"));
+  EXPECT_FALSE(fs::exists(dir + "/states.png"));
+  const CliRun p = run({"plot", dir});
+  EXPECT_EQ(p.code, 1);
+  EXPECT_THAT(p.err, HasSubstr("gnuplot was not found"));
+}
+
+TEST(CliSolve, PathConstraintsAreTabulatedAndPlotted) {
+  const std::string dir = temp_dir("path");
+  write_text(dir + "/p.yaml", R"(name: capped
+phases:
+  - name: p
+    states: [x, v]
+    controls: [u]
+    dynamics: {x: v, v: u}
+    path: [{name: speed, expression: v^2, upper: 1.2}]
+    objective: {lagrange: 0.5*u^2}
+    time: {initial: 0, final: 1}
+    bounds: {initial: {x: 0, v: 0}, final: {x: 1, v: 0}}
+grid: {intervals: 10}
+output: {samples_per_interval: 2}
+)");
+  const CliRun r = run({"solve", dir + "/p.yaml", "-q"});
+  // The default folder is results/NAME in the working directory.
+  const std::string out = (fs::current_path() / "results" / "capped").string();
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string csv = read_text(out + "/trajectory.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "phase,t,x,v,u,path.speed");
+  EXPECT_EQ(count_lines(csv), 1 + 10 * 2 + 1);
+  // The speed bound is active: v^2 reaches 1.2 (unconstrained, the peak would be 1.5^2).
+  double peak = 0.0;
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) peak = std::max(peak, std::stod(line.substr(line.rfind(',') + 1)));
+  EXPECT_NEAR(peak, 1.2, 1e-6);
+  EXPECT_TRUE(fs::is_regular_file(out + "/path.png"));
+  fs::remove_all(out);
+}
+
+// ---- check ----------------------------------------------------------------------------------
+
+TEST(CliCheck, PrintsTheSizeAndPassesOnExactDerivatives) {
+  const CliRun r = run({"check", problem("expressions/brachistochrone.yaml"), "--intervals", "5"});
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  // 6 nodes and 5 midpoints of (3 states, 1 control), plus tf; 5 intervals of 3 Simpson and 3
+  // interpolation defects (the boundary values are variable bounds).
+  EXPECT_THAT(r.out, HasSubstr("NLP: 45 variables, 30 constraints"));
+  EXPECT_THAT(r.out, HasSubstr("  Jacobian: "));
+  EXPECT_THAT(r.out, HasSubstr(" nonzeros, density "));
+  EXPECT_THAT(r.out, HasSubstr("  Hessian (lower triangle): "));
+  EXPECT_THAT(r.out, HasSubstr("(45 of 45 columns)"));
+  EXPECT_THAT(r.out, HasSubstr("  Jacobian: largest error "));
+  EXPECT_THAT(r.out, HasSubstr("d [phase 'slide', "));
+  EXPECT_THAT(r.out, HasSubstr("check passed"));
+  const CliRun q = run({"check", problem("examples/cart_pole.yaml"), "-q"});
+  EXPECT_EQ(q.code, 0);
+  EXPECT_EQ(q.out, "check passed\n");
+}
+
+// A double integrator whose dynamics report d(v')/du = 0.5 instead of 1.
+class WrongJacobian final : public dcol::ad::FunctionImpl {
+ public:
+  WrongJacobian() : FunctionImpl("wrong double integrator", 4, 2) {
+    jacobian_pattern_ = {{0, 1}, {1, 2}};
+  }
+  std::unique_ptr<dcol::ad::FunctionWorkspace> make_workspace() const override {
+    return std::make_unique<dcol::ad::FunctionWorkspace>();
+  }
+  void eval(dcol::ad::FunctionWorkspace&, const double* z, double* out) const override {
+    out[0] = z[1];
+    out[1] = z[2];
+  }
+  void jacobian(dcol::ad::FunctionWorkspace& ws, const double* z, double* out,
+                double* jac) const override {
+    eval(ws, z, out);
+    jac[0] = 1.0;
+    jac[1] = 0.5;
+  }
+  void hessian(dcol::ad::FunctionWorkspace&, const double*, const double*, double*) const override {
+  }
+};
+
+TEST(CliCheck, FailsAndNamesTheEntryWhenADerivativeIsWrong) {
+  dcol::io::BuiltinModel m;
+  m.name = "test_wrong_jacobian";
+  m.make = [](const dcol::io::ModelArguments&) {
+    dcol::ocp::Problem p = dcol::models::double_integrator_min_energy();
+    p.phase(0).set_dynamics(dcol::ad::VectorFunction(std::make_shared<WrongJacobian>()));
+    return p;
+  };
+  auto& registry = dcol::io::ModelRegistry::builtin();
+  if (registry.find(m.name) == nullptr) registry.add(m);
+  const std::string dir = temp_dir("wrong");
+  write_text(dir + "/p.yaml", "model: test_wrong_jacobian\ngrid: {intervals: 3}\n");
+  const CliRun r = run({"check", dir + "/p.yaml", "--worst", "2"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_THAT(r.out, HasSubstr("check FAILED"));
+  // The defect of v on an interval of width 1/3 has d/du_mid = -(1/3)(4/6) f_u: -2/9 with the
+  // true f_u = 1, -1/9 with the wrong 0.5; the error is relative to max(1, |entry|).
+  EXPECT_THAT(r.out, HasSubstr("  Jacobian: largest error 0.111  > threshold 1e-06"));
+  EXPECT_THAT(r.out, HasSubstr("collocation defect of state 'v' on interval 0] / d phase 'motion' "
+                               "control 'u' at the midpoint of interval 0: exact -0.1111111111, "
+                               "difference -0.2222222222"));
+  // The gradient is right: the objective does not involve the dynamics.
+  EXPECT_THAT(r.out, HasSubstr("  gradient: largest error "));
+  EXPECT_THAT(r.out, Not(HasSubstr("gradient: largest error 0.5")));
+}
+
+TEST(CliCheck, ReportsEvaluationFailuresAtTheGuess) {
+  const std::string dir = temp_dir("checknan");
+  write_text(dir + "/p.yaml", R"(phases:
+  - name: p
+    states: [x]
+    controls: [u]
+    dynamics: {x: log(u - 5)}
+    time: {final: 1}
+)");
+  const CliRun r = run({"check", dir + "/p.yaml"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_THAT(r.err, HasSubstr("the NLP cannot be evaluated at the initial guess"));
+  EXPECT_THAT(r.err, HasSubstr(dir + "/p.yaml:5:19: phase 'p' dynamics of 'x' is not finite"));
+  EXPECT_THAT(r.err, HasSubstr("output 'phase 'p' dynamics of 'x'' is nan: log(-5) at column 1"));
+}
+
+// ---- plot and simulate ----------------------------------------------------------------------
+
+TEST(CliPlot, RemakesThePlotsOfAResult) {
+  const std::string dir = temp_dir("plot");
+  ASSERT_EQ(run({"solve", problem("two_phase_min_time.yaml"), "-o", dir, "-q", "--no-plots"}).code,
+            0);
+  EXPECT_FALSE(fs::exists(dir + "/states.png"));
+  const CliRun r = run({"plot", dir, "-o", dir + "/png"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr(dir + "/png/states.png"));
+  for (const char* f : {"states.png", "controls.png", "plots.gp"}) {
+    EXPECT_TRUE(fs::is_regular_file(dir + "/png/" + f)) << f;
+  }
+  // One curve per phase.
+  EXPECT_THAT(read_text(dir + "/png/plots.gp"), HasSubstr("title \"brake\""));
+  EXPECT_GT(fs::file_size(dir + "/png/states.png"), 1000u);
+  const CliRun bad = run({"plot", temp_dir("empty")});
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_THAT(bad.err, HasSubstr("not a result folder"));
+}
+
+TEST(CliSimulate, FollowsTheCollocatedStates) {
+  const std::string dir = temp_dir("simulate");
+  ASSERT_EQ(
+      run({"solve", problem("expressions/brachistochrone.yaml"), "-o", dir, "-q", "--no-plots"})
+          .code,
+      0);
+  const CliRun r = run({"simulate", dir});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("phase slide: integrated from t = 0 to 1.772453"));
+  EXPECT_THAT(r.out, HasSubstr("largest deviation of y: "));
+  const std::string csv = read_text(dir + "/simulation.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "phase,t,x,y,v,dev.x,dev.y,dev.v");
+  // Hermite-Simpson on 40 intervals: the simulated slide stays within 1e-6 of the collocation.
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  double worst = 0.0;
+  int rows = 0;
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    std::istringstream cells(line.substr(line.find(',') + 1));
+    for (std::string c; std::getline(cells, c, ',');) v.push_back(std::stod(c));
+    for (int i = 4; i < 7; ++i) worst = std::max(worst, std::abs(v[i]));
+    ++rows;
+  }
+  EXPECT_EQ(rows, 401);
+  EXPECT_LT(worst, 1e-6);
+  EXPECT_GT(worst, 0.0);
+  EXPECT_EQ(run({"simulate", temp_dir("nothing")}).code, 2);
+}
+
+// ---- The binary -----------------------------------------------------------------------------
+
+int exit_code(const std::string& command) {
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(CliBinary, ExitCodes) {
+  ASSERT_TRUE(fs::is_regular_file(kBinary)) << kBinary;
+  const std::string dir = temp_dir("binary");
+  EXPECT_EQ(exit_code(kBinary + " --version > " + dir + "/v.txt"), 0);
+  EXPECT_EQ(read_text(dir + "/v.txt"), std::string("dcol ") + dcol::kVersion + "\n");
+  EXPECT_EQ(exit_code(kBinary + " solve " + problem("double_integrator_min_time.yaml") + " -o " +
+                      dir + "/ok -q --no-plots > /dev/null"),
+            0);
+  EXPECT_EQ(exit_code(kBinary + " solve " + problem("double_integrator_min_time.yaml") + " -o " +
+                      dir + "/short -q --no-plots --max-iterations 1 > /dev/null"),
+            1);
+  write_text(dir + "/bad.yaml", "model: nothing\n");
+  EXPECT_EQ(exit_code(kBinary + " solve " + dir + "/bad.yaml 2> " + dir + "/err.txt"), 2);
+  EXPECT_THAT(read_text(dir + "/err.txt"), HasSubstr("bad.yaml:1:8: unknown built-in model"));
+  EXPECT_EQ(exit_code(kBinary + " frobnicate 2> /dev/null"), 2);
+}
+
+}  // namespace

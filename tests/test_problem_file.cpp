@@ -1,0 +1,817 @@
+// Problem files: the schema's keys and defaults, built-in models and their registry, models of
+// expressions (boundary and linkage naming included), every class of error with its file, line,
+// column and suggestion, the result file and trajectory table, and the shipped problem files:
+// each built-in model and its expression twin reach the same optimum.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "dcol/io/model_registry.hpp"
+#include "dcol/io/problem_file.hpp"
+#include "dcol/io/result_file.hpp"
+#include "dcol/io/trajectory_table.hpp"
+#include "dcol/models/validation.hpp"
+#include "dcol/solution/writers.hpp"
+#include "dcol/solve.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using dcol::VectorXd;
+using dcol::io::ProblemFile;
+using dcol::io::ProblemFileError;
+using ::testing::HasSubstr;
+
+const std::string kData = DCOL_DATA_DIR;
+
+ProblemFile parse(const std::string& yaml, const std::string& path = "test.yaml") {
+  return dcol::io::parse_problem_file(yaml, path);
+}
+
+// The error a file gives; fails the test when it parses.
+ProblemFileError error_of(const std::string& yaml, const std::string& path = "test.yaml") {
+  try {
+    parse(yaml, path);
+  } catch (const ProblemFileError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "parsed without error:\n" << yaml;
+  return ProblemFileError({path, 0, 0}, "no error");
+}
+
+// The first line of what(): "file:line:column: reason".
+std::string first_line(const std::exception& e) {
+  const std::string w = e.what();
+  return w.substr(0, w.find('\n'));
+}
+
+const std::string kDoubleIntegrator = R"(name: di
+phases:
+  - name: motion
+    states: [x, v]
+    controls: [u]
+    dynamics: {x: v, v: u}
+    objective: {lagrange: 0.5*u^2}
+    time: {initial: 0, final: 1}
+    bounds:
+      initial: {x: 0, v: 0}
+      final: {x: 1, v: 0}
+)";
+
+std::string temp_dir(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("dcol_test_problem_file_" + name);
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p.string();
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+double eval(const dcol::ad::VectorFunction& f, const std::vector<double>& z, int output = 0) {
+  auto ws = f.make_workspace();
+  std::vector<double> out(static_cast<std::size_t>(f.num_outputs()));
+  f.eval(ws, z.data(), out.data());
+  return out[static_cast<std::size_t>(output)];
+}
+
+// ---- Built-in models ------------------------------------------------------------------------
+
+TEST(ProblemFile, BuiltinModelWithParameterOverrides) {
+  const ProblemFile f =
+      parse("model:\n  builtin: brachistochrone\n  parameters: {xf: 2, g: 2*2}\n");
+  EXPECT_EQ(f.builtin, "brachistochrone");
+  EXPECT_EQ(f.name, "test");  // the file's stem
+  ASSERT_EQ(f.problem.num_phases(), 1);
+  const auto& phase = f.problem.phase(0);
+  EXPECT_EQ(phase.final_state_lower()[0], 2.0);
+  const dcol::models::BrachistochroneOptimum opt{2.0, 4.0};
+  EXPECT_DOUBLE_EQ(phase.final_time().guess, 1.2 * opt.final_time());
+  // The shorthand: the model's name alone, its defaults.
+  const ProblemFile g = parse("model: bryson_denham\n");
+  EXPECT_DOUBLE_EQ(g.problem.phase(0).state_upper()[0], 1.0 / 9.0);
+  ASSERT_EQ(g.solve.grids.size(), 1u);
+  EXPECT_EQ(g.solve.grids[0].mesh.intervals(), 20);
+  EXPECT_EQ(g.solve.grids[0].scheme, dcol::transcription::Scheme::kHermiteSimpsonSeparated);
+}
+
+TEST(ProblemFile, RegistryTakesNewModels) {
+  dcol::io::BuiltinModel m;
+  m.name = "test_scaled_min_energy";
+  m.description = "the minimum-energy double integrator to x = d";
+  dcol::io::ModelArgument d;
+  d.name = "d";
+  d.default_number = 1.0;
+  m.arguments.push_back(d);
+  m.make = [](const dcol::io::ModelArguments& a) {
+    dcol::ocp::Problem p = dcol::models::double_integrator_min_energy();
+    p.phase(0).fix_final_state(Eigen::Vector2d(a.number("d"), 0.0));
+    return p;
+  };
+  auto& registry = dcol::io::ModelRegistry::builtin();
+  if (registry.find(m.name) == nullptr) registry.add(m);
+  EXPECT_THROW(registry.add(m), dcol::InputError);
+  const ProblemFile f = parse("model: {builtin: test_scaled_min_energy, parameters: {d: 3}}\n");
+  EXPECT_EQ(f.problem.phase(0).final_state_upper()[0], 3.0);
+  dcol::SolveOptions o = f.solve;
+  const auto s = dcol::solve(f.problem, o);
+  ASSERT_TRUE(s.succeeded()) << s.message;
+  EXPECT_NEAR(s.objective, 6.0 * 9.0, 1e-6);  // J scales with d^2
+  EXPECT_THAT(
+      first_line(error_of("model: {builtin: test_scaled_min_energy, parameters: {e: 3}}\n")),
+      HasSubstr("unknown parameter 'e' of model 'test_scaled_min_energy'"));
+}
+
+TEST(ProblemFile, UnknownModelAndParameterSuggestTheNearest) {
+  const auto e = error_of("name: x\nmodel:\n  builtin: brachistocrone\n");
+  EXPECT_THAT(first_line(e),
+              HasSubstr("test.yaml:3:12: unknown built-in model 'brachistocrone' (did you mean "
+                        "'brachistochrone'?); the built-in models are: "
+                        "double_integrator_min_time, double_integrator_min_energy, "
+                        "bryson_denham, brachistochrone, two_phase_min_time, hypersensitive"));
+  const auto p = error_of("model:\n  builtin: brachistochrone\n  parameters: {xf: 1, gg: 2}\n");
+  EXPECT_THAT(first_line(p), HasSubstr("test.yaml:3:23: unknown parameter 'gg' of model "
+                                       "'brachistochrone' (did you mean 'g'?)"));
+  const auto q = error_of("model: brachistochrone\nphases: []\n");
+  EXPECT_THAT(first_line(q), HasSubstr("test.yaml:2:1: 'phases' cannot be used with a built-in"));
+}
+
+// ---- Models of expressions ------------------------------------------------------------------
+
+TEST(ProblemFile, ExpressionModelBuildsThePhase) {
+  const ProblemFile f = parse(R"(name: slide
+constants: {g: 2, half: g/4}
+parameters:
+  - {name: k, lower: 0, upper: 3, guess: 1.5}
+phases:
+  - name: p
+    states: [x, v]
+    controls: [u]
+    definitions:
+      - a: k*u - g*sin(x)
+      - b: a*half
+    dynamics: {v: b + t, x: v}
+    path:
+      - {name: power, expression: u*v, upper: 4}
+    time:
+      initial: 0
+      final: {lower: 0.5, upper: 5}
+    bounds:
+      states: {v: [-1, inf]}
+      controls: {u: [-pi/2, pi/2]}
+      initial: {x: 0, v: 0}
+      final: {x: [1, 2]}
+    scale: {x: 2, u: 0.5}
+)");
+  ASSERT_EQ(f.problem.num_phases(), 1);
+  ASSERT_EQ(f.problem.num_parameters(), 1);
+  EXPECT_EQ(f.problem.parameters()[0].guess, 1.5);
+  const auto& p = f.problem.phase(0);
+  EXPECT_EQ(p.state_names(), (std::vector<std::string>{"x", "v"}));
+  EXPECT_EQ(p.state_lower()[1], -1.0);
+  EXPECT_TRUE(std::isinf(p.state_upper()[1]));
+  EXPECT_DOUBLE_EQ(p.control_lower()[0], -dcol::models::kPi / 2);
+  EXPECT_EQ(p.final_state_lower()[0], 1.0);
+  EXPECT_EQ(p.final_state_upper()[0], 2.0);
+  EXPECT_EQ(p.final_time().lower, 0.5);
+  EXPECT_EQ(p.final_time().guess, 2.75);  // the midpoint by default
+  EXPECT_EQ(p.state_scale()[0], 2.0);
+  EXPECT_EQ(p.control_scale()[0], 0.5);
+  // Inputs [x, v, u, k, t]; dynamics in state order whatever the map's order.
+  const std::vector<double> z = {0.3, -0.2, 0.7, 1.5, 0.25};
+  const double a = 1.5 * 0.7 - 2 * std::sin(0.3);
+  EXPECT_DOUBLE_EQ(eval(p.dynamics(), z, 0), -0.2);
+  EXPECT_DOUBLE_EQ(eval(p.dynamics(), z, 1), a * 0.5 + 0.25);
+  ASSERT_EQ(p.path_constraints().size(), 1u);
+  EXPECT_EQ(p.path_constraints()[0].name, "power");
+  EXPECT_DOUBLE_EQ(eval(p.path_constraints()[0].function, z), 0.7 * -0.2);
+  EXPECT_EQ(p.path_constraints()[0].upper[0], 4.0);
+  EXPECT_EQ(p.dynamics().name(), "phase 'p' dynamics");
+}
+
+TEST(ProblemFile, BoundaryExpressionsNameTheEndsWithSuffixes) {
+  const ProblemFile f = parse(R"(phases:
+  - name: p
+    states: [x, v]
+    controls: [u]
+    dynamics: {x: v, v: u}
+    boundary:
+      - {name: rise, expression: x_f - 2*x_0 + v_f*v_0, equals: 1}
+      - {expression: tf - t0, lower: 1}
+    objective: {mayer: tf + x_f^2, lagrange: u^2}
+    time: {initial: 0, final: {lower: 1, upper: 3, guess: 2}}
+)");
+  const auto& p = f.problem.phase(0);
+  ASSERT_EQ(p.boundary_constraints().size(), 2u);
+  EXPECT_EQ(p.boundary_constraints()[1].name, "boundary_2");
+  // Boundary inputs [t0, x0 (x, v), tf, xf (x, v)].
+  const std::vector<double> z = {0.5, 1.0, 2.0, 3.0, 4.0, 5.0};
+  EXPECT_DOUBLE_EQ(eval(p.boundary_constraints()[0].function, z), 4.0 - 2.0 + 5.0 * 2.0);
+  EXPECT_DOUBLE_EQ(eval(p.boundary_constraints()[1].function, z), 2.5);
+  EXPECT_DOUBLE_EQ(eval(p.mayer(), z), 3.0 + 16.0);
+  EXPECT_EQ(p.boundary_constraints()[0].lower[0], 1.0);
+  EXPECT_EQ(p.boundary_constraints()[0].upper[0], 1.0);
+}
+
+TEST(ProblemFile, LinkagesReplaceContinuityForTheirPair) {
+  const std::string phases = R"(phases:
+  - name: a
+    states: [x]
+    controls: [u]
+    dynamics: {x: u}
+    time: {initial: 0, final: {lower: 0, upper: 2, guess: 1}}
+  - name: b
+    states: [y]
+    controls: [w]
+    dynamics: {y: w}
+    time: {initial: {lower: 0, upper: 2, guess: 1}, final: 3}
+)";
+  EXPECT_EQ(parse(phases).problem.linkages().size(), 1u);  // default continuity
+  const ProblemFile f = parse(phases + R"(linkages:
+  - between: [a, b]
+    continuity: false
+    constraints:
+      - {name: jump, expression: y_0 - 2*x_f, equals: 0}
+      - {expression: t0 - tf, equals: 0}
+)");
+  const auto links = f.problem.linkages();
+  ASSERT_EQ(links.size(), 2u);
+  EXPECT_EQ(links[0].phase_a, 0);
+  EXPECT_EQ(links[0].phase_b, 1);
+  // Linkage inputs [xf_a, tf_a, x0_b, t0_b].
+  const std::vector<double> z = {1.5, 0.9, 4.0, 1.1};
+  EXPECT_DOUBLE_EQ(eval(links[0].constraint.function, z), 4.0 - 3.0);
+  EXPECT_DOUBLE_EQ(eval(links[1].constraint.function, z), 1.1 - 0.9);
+  // Continuity plus a constraint: three rows between a and b.
+  const ProblemFile g = parse(phases + R"(linkages:
+  - between: [a, b]
+    constraints: [{expression: y_0 + x_f, upper: 5}]
+)");
+  EXPECT_EQ(g.problem.linkages().size(), 2u);
+  EXPECT_THAT(first_line(error_of(phases + "linkages:\n  - between: [a, c]\n")),
+              HasSubstr("test.yaml:13:18: unknown phase 'c' in 'between' of linkage 1"));
+  EXPECT_THAT(
+      first_line(error_of(phases + "linkages:\n  - {between: [a, b], continuity: false}\n")),
+      HasSubstr("has neither continuity nor constraints"));
+}
+
+TEST(ProblemFile, NumbersMayBeConstantExpressionsAndInfinities) {
+  const ProblemFile f = parse(R"(constants: {r: 2, r2: r^2}
+phases:
+  - name: p
+    states: [x]
+    dynamics: {x: 0}
+    time: {final: r2 + 1}
+    bounds:
+      states: {x: [-inf, sqrt(r2)*pi]}
+      initial: {x: [-.inf, 1e-3]}
+)");
+  const auto& p = f.problem.phase(0);
+  EXPECT_EQ(p.final_time().lower, 5.0);
+  EXPECT_DOUBLE_EQ(p.state_upper()[0], 2 * dcol::models::kPi);
+  EXPECT_TRUE(std::isinf(p.state_lower()[0]) && p.state_lower()[0] < 0);
+  EXPECT_TRUE(std::isinf(p.initial_state_lower()[0]));
+  EXPECT_EQ(p.initial_state_upper()[0], 1e-3);
+  EXPECT_THAT(first_line(error_of("constants: {a: b, b: 1}\nphases: []\n")),
+              HasSubstr("test.yaml:1:16: expected a number or an expression of constants for "
+                        "constant 'a': unknown name 'b' at column 1"));
+  EXPECT_THAT(first_line(error_of("constants: {a: 1/0}\nphases: []\n")),
+              HasSubstr("constant 'a' evaluates to inf"));
+  EXPECT_THAT(first_line(error_of("constants: {a: .nan}\nphases: []\n")),
+              HasSubstr("constant 'a' must be a number, not NaN"));
+}
+
+TEST(ProblemFile, GridsDefaultsOverridesAndNodes) {
+  const std::string two = R"(grid: {scheme: trapezoidal, intervals: 12}
+phases:
+  - name: a
+    states: [x]
+    dynamics: {x: 1}
+    time: {initial: 0, final: {lower: 0, upper: 2, guess: 1}}
+    grid: {intervals: 5}
+  - name: b
+    states: [x]
+    dynamics: {x: 1}
+    time: {initial: {lower: 0, upper: 2, guess: 1}, final: 3}
+    grid: {scheme: hermite-simpson-compressed, nodes: [0, 0.25, 1]}
+)";
+  const ProblemFile f = parse(two);
+  ASSERT_EQ(f.solve.grids.size(), 2u);
+  EXPECT_EQ(f.solve.grids[0].scheme, dcol::transcription::Scheme::kTrapezoidal);
+  EXPECT_EQ(f.solve.grids[0].mesh.intervals(), 5);
+  EXPECT_EQ(f.solve.grids[1].scheme, dcol::transcription::Scheme::kHermiteSimpsonCompressed);
+  EXPECT_EQ(f.solve.grids[1].mesh.nodes(), (VectorXd(3) << 0, 0.25, 1).finished());
+  EXPECT_THAT(first_line(error_of("model: bryson_denham\ngrid: {nodes: [0, 0.5, 0.4, 1]}\n")),
+              HasSubstr("test.yaml:2:24: the nodes of 'grid' must increase strictly"));
+  EXPECT_THAT(first_line(error_of("model: bryson_denham\ngrid: {nodes: [0.1, 1]}\n")),
+              HasSubstr("test.yaml:2:16: the first node of 'grid' must be 0"));
+  EXPECT_THAT(first_line(error_of("model: bryson_denham\ngrid: {intervals: 0}\n")),
+              HasSubstr("test.yaml:2:19: 'intervals' of 'grid' must lie between 1 and 100000"));
+  EXPECT_THAT(first_line(error_of("model: bryson_denham\ngrid: {scheme: hermite-simson}\n")),
+              HasSubstr("unknown scheme 'hermite-simson' (did you mean 'hermite-simpson'?)"));
+  EXPECT_THAT(first_line(error_of("model: bryson_denham\ngrid: {intervals: 4, nodes: [0, 1]}\n")),
+              HasSubstr("give either 'intervals' or 'nodes'"));
+}
+
+TEST(ProblemFile, ExplicitGuessPoints) {
+  const ProblemFile f = parse(kDoubleIntegrator + R"(guess:
+  phases:
+    motion:
+      time: [0, 0.5, 1]
+      states: {x: [0, 0.5, 1], v: 1}
+      controls: {u: [1, 0, -1]}
+)");
+  const auto& g = f.problem.phase(0).guess();
+  ASSERT_EQ(g.time.size(), 3);
+  EXPECT_EQ(g.states(0, 1), 0.5);
+  EXPECT_EQ(g.states(1, 2), 1.0);
+  EXPECT_EQ(g.controls(0, 2), -1.0);
+  const auto e = error_of(kDoubleIntegrator + R"(guess:
+  phases:
+    motion:
+      time: [0, 1]
+      states: {x: [0, 0.5, 1], v: 0}
+      controls: {u: 0}
+)");
+  EXPECT_EQ(first_line(e),
+            "test.yaml:16:19: expected 2 values for state 'x' in the guess of phase "
+            "'motion' (one per guess time), got 3");
+  EXPECT_THAT(first_line(error_of(kDoubleIntegrator + R"(guess:
+  phases:
+    motoin: {time: [0, 1], states: {x: 0, v: 0}, controls: {u: 0}}
+)")),
+              HasSubstr("unknown phase 'motoin' in 'guess' (did you mean 'motion'?)"));
+  EXPECT_THAT(first_line(error_of(kDoubleIntegrator + R"(guess:
+  phases:
+    motion: {time: [0, 1], states: {x: 0}, controls: {u: 0}}
+)")),
+              HasSubstr("has no values for state 'v'"));
+}
+
+TEST(ProblemFile, GuessFromAResultFile) {
+  const std::string dir = temp_dir("guess");
+  const auto solved = dcol::solve(dcol::models::double_integrator_min_energy(), {});
+  ASSERT_TRUE(solved.succeeded());
+  {
+    std::ofstream out(dir + "/result.json");
+    dcol::solution::write_json(out, solved);
+  }
+  const std::string file = dir + "/p.yaml";
+  const ProblemFile f = parse(kDoubleIntegrator + "guess: {from: .}\n", file);
+  ASSERT_TRUE(f.start.has_value());
+  EXPECT_EQ(f.start_path, (fs::path(dir) / "result.json").lexically_normal().string());
+  EXPECT_EQ(f.start->phases[0].states.cols(), solved.phases[0].states.cols());
+  // A result of another shape is rejected where it is named.
+  const auto other = dcol::solve(dcol::models::two_phase_min_time(), {});
+  {
+    std::ofstream out(dir + "/two.json");
+    dcol::solution::write_json(out, other);
+  }
+  EXPECT_THAT(first_line(error_of(kDoubleIntegrator + "guess: {from: two.json}\n", file)),
+              HasSubstr("p.yaml:12:15: the guess '" + dir +
+                        "/two.json' has 2 phases; the "
+                        "problem has 1"));
+  EXPECT_THAT(first_line(error_of(kDoubleIntegrator + "guess: {from: missing.json}\n", file)),
+              HasSubstr("p.yaml:12:15: cannot read the guess"));
+}
+
+TEST(ProblemFile, SolverAndOutputOptions) {
+  const ProblemFile f = parse(
+      "model: bryson_denham\n"
+      "solver:\n"
+      "  tolerance: 1e-9\n"
+      "  max_iterations: 50\n"
+      "  hessian: limited-memory\n"
+      "  ipopt: {print_frequency_iter: 2, bound_push: 0.001, mu_strategy: adaptive}\n"
+      "output: {folder: out/here, plots: [controls], samples_per_interval: 3}\n",
+      "/some/dir/p.yaml");
+  EXPECT_EQ(f.solve.solver.tolerance, 1e-9);
+  EXPECT_EQ(f.solve.solver.max_iterations, 50);
+  EXPECT_FALSE(f.solve.solver.exact_hessian);
+  EXPECT_EQ(std::get<int>(f.solve.solver.ipopt.at("print_frequency_iter")), 2);
+  EXPECT_EQ(std::get<double>(f.solve.solver.ipopt.at("bound_push")), 0.001);
+  EXPECT_EQ(std::get<std::string>(f.solve.solver.ipopt.at("mu_strategy")), "adaptive");
+  EXPECT_EQ(f.key_locations.at("solver.ipopt.bound_push").str(), "/some/dir/p.yaml:6:48");
+  EXPECT_EQ(f.output.folder, "/some/dir/out/here");
+  EXPECT_FALSE(f.output.plot_states);
+  EXPECT_TRUE(f.output.plot_controls);
+  EXPECT_EQ(f.output.samples_per_interval, 3);
+  EXPECT_EQ(parse("model: bryson_denham\n", "a/b.yaml").output.folder, "results/b");
+  EXPECT_THAT(first_line(error_of("model: bryson_denham\nsolver: {hessian: exakt}\n")),
+              HasSubstr("'hessian' of 'solver' must be exact or limited-memory, got 'exakt' (did "
+                        "you mean 'exact'?)"));
+  EXPECT_THAT(first_line(error_of("model: bryson_denham\nsolver: {tolerance: -1}\n")),
+              HasSubstr("test.yaml:2:21: 'tolerance' of 'solver' must be a finite number > 0"));
+}
+
+// ---- Errors ---------------------------------------------------------------------------------
+
+TEST(ProblemFileErrors, UnknownKeysSuggestTheNearest) {
+  const auto e = error_of("model: bryson_denham\nsovler: {tolerance: 1e-9}\n");
+  EXPECT_EQ(e.where().line, 2);
+  EXPECT_EQ(e.where().column, 1);
+  EXPECT_THAT(e.reason(), HasSubstr("unknown key 'sovler' in the problem file (did you mean "
+                                    "'solver'?); expected one of: name,"));
+  EXPECT_THAT(std::string(e.what()), HasSubstr("\n  sovler: {tolerance: 1e-9}\n  ^"));
+  std::string phase = kDoubleIntegrator;
+  phase.replace(phase.find("dynamics"), 8, "dynamcs");
+  const auto p = error_of(phase);
+  EXPECT_EQ(first_line(p),
+            "test.yaml:6:5: unknown key 'dynamcs' in phase 1 ('motion') (did you "
+            "mean 'dynamics'?); expected one of: name, states, controls, "
+            "definitions, dynamics, path, boundary, objective, time, bounds, "
+            "scale, grid");
+  EXPECT_THAT(first_line(error_of("model: bryson_denham\nsolver: {max_iter: 3}\n")),
+              HasSubstr("test.yaml:2:10: unknown key 'max_iter' in 'solver' (did you mean "
+                        "'max_iterations'?)"));
+}
+
+TEST(ProblemFileErrors, ReservedKeysAreUnknownUntilTheyExist) {
+  for (const std::string key : {"refinement", "continuation", "seed"}) {
+    const auto e = error_of("model: bryson_denham\n" + key + ": {}\n");
+    EXPECT_EQ(first_line(e), "test.yaml:2:1: unknown key '" + key +
+                                 "' in the problem file (reserved for a feature that is not "
+                                 "available yet); expected one of: name, description, model, "
+                                 "constants, parameters, phases, linkages, objective_scale, grid, "
+                                 "guess, solver, output");
+  }
+}
+
+TEST(ProblemFileErrors, DuplicateKeys) {
+  const auto e = error_of("model: bryson_denham\ngrid: {intervals: 4}\ngrid: {intervals: 5}\n");
+  EXPECT_EQ(first_line(e),
+            "test.yaml:3:1: duplicate key 'grid' in the problem file (first given "
+            "on line 2)");
+}
+
+TEST(ProblemFileErrors, UnknownNameInAnExpressionPointsAtTheCharacter) {
+  std::string text = kDoubleIntegrator;
+  text.replace(text.find("{x: v, v: u}"), 12, "{x: v, v: uu + sin(x)}");
+  const auto e = error_of(text);
+  // "    dynamics: {x: v, v: uu + sin(x)}": the expression starts at column 25.
+  EXPECT_EQ(e.where().line, 6);
+  EXPECT_EQ(e.where().column, 25);
+  EXPECT_THAT(e.reason(), HasSubstr("phase 'motion' dynamics of 'v': unknown name 'uu' at column "
+                                    "1 (did you mean 'u'?); known names: x, v, u, t, pi"));
+  EXPECT_THAT(std::string(e.what()),
+              HasSubstr("    dynamics: {x: v, v: uu + sin(x)}\n                          ^"));
+  // Quoted on one line: the column still maps into the file.
+  std::string quoted = kDoubleIntegrator;
+  quoted.replace(quoted.find("0.5*u^2"), 7, "\"0.5*u^2 + vv\"");
+  const auto q = error_of(quoted);
+  EXPECT_EQ(q.where().line, 7);
+  EXPECT_EQ(q.where().column, 38);
+  // A block scalar: the node's position, with the expression's own line and column.
+  std::string block = kDoubleIntegrator;
+  block.replace(block.find("{lagrange: 0.5*u^2}"), 19,
+                "\n      lagrange: |\n        0.5*u^2\n          + w");
+  const auto b = error_of(block);
+  EXPECT_EQ(b.where().line, 8);
+  EXPECT_THAT(b.reason(), HasSubstr("unknown name 'w' at line 2, column 5"));
+  EXPECT_THAT(std::string(b.what()), HasSubstr("\n    + w\n      ^"));
+}
+
+TEST(ProblemFileErrors, SyntaxErrorsCarryTheColumn) {
+  std::string text = kDoubleIntegrator;
+  text.replace(text.find("0.5*u^2"), 7, "0.5*(u^2");
+  const auto e = error_of(text);
+  EXPECT_EQ(e.where().line, 7);
+  EXPECT_EQ(e.where().column, 35);  // the end of "0.5*(u^2", which starts at column 27
+  EXPECT_THAT(e.reason(), HasSubstr("phase 'motion' Lagrange integrand: expected ')' at column 9, "
+                                    "found the end of the expression (to close the '(' at column "
+                                    "5)"));
+}
+
+TEST(ProblemFileErrors, DefinitionsAreCheckedAtTheirOwnPosition) {
+  std::string text = kDoubleIntegrator;
+  text.replace(text.find("    dynamics"), 0,
+               "    definitions:\n      - a: 2*v\n      - b: a + c\n      - c: 1\n");
+  const auto e = error_of(text);
+  EXPECT_EQ(first_line(e),
+            "test.yaml:8:16: phase 'motion', definition 'b': 'c' at column 5 is "
+            "defined after 'b'; a definition may use only inputs, constants and "
+            "earlier definitions");
+}
+
+TEST(ProblemFileErrors, MisplacedNamesGetAHint) {
+  std::string text = kDoubleIntegrator;
+  text.replace(text.find("    time"), 0, "    boundary:\n      - {expression: x - 1, equals: 0}\n");
+  EXPECT_THAT(first_line(error_of(text)),
+              HasSubstr("test.yaml:9:22: phase 'motion' boundary condition 'boundary_1': unknown "
+                        "name 'x' at column 1"));
+  EXPECT_THAT(first_line(error_of(text)),
+              HasSubstr("; at the ends of a phase write x_0 (at t0) or x_f (at tf)"));
+  std::string point = kDoubleIntegrator;
+  point.replace(point.find("0.5*u^2"), 7, "u*x_f");
+  EXPECT_THAT(first_line(error_of(point)),
+              HasSubstr("; values at t0 and tf exist only in boundary conditions"));
+}
+
+TEST(ProblemFileErrors, WrongTypesAndShapes) {
+  std::string text = kDoubleIntegrator;
+  text.replace(text.find("final: {x: 1, v: 0}"), 19, "final: {x: [1, 2, 3], v: 0}");
+  EXPECT_EQ(first_line(error_of(text)),
+            "test.yaml:11:18: expected [lower, upper] (2 numbers) for state 'x' in 'final' of the "
+            "bounds of phase 'motion', got 3 numbers");
+  std::string seq = kDoubleIntegrator;
+  seq.replace(seq.find("states: [x, v]"), 14, "states: {x: 1}");
+  EXPECT_EQ(first_line(error_of(seq)),
+            "test.yaml:4:13: expected a list for the states of phase 'motion', got a map");
+  std::string num = kDoubleIntegrator;
+  num.replace(num.find("final: 1}"), 9, "final: [1]}");
+  EXPECT_THAT(first_line(error_of(num)),
+              HasSubstr("test.yaml:8:31: expected a number (fixed) or a map {lower, upper, guess} "
+                        "(free) for the final time of phase 'motion', got a list"));
+  EXPECT_THAT(first_line(error_of("model: bryson_denham\ngrid: {intervals: many}\n")),
+              HasSubstr("expected an integer between 1 and 100000 for 'intervals' of 'grid', got "
+                        "'many'"));
+  EXPECT_THAT(first_line(error_of("- 1\n- 2\n")),
+              HasSubstr("test.yaml:1:1: expected a map for the problem file, got a list"));
+  std::string def = kDoubleIntegrator;
+  def.replace(def.find("    dynamics"), 0, "    definitions:\n      - {a: 1, b: 2}\n");
+  EXPECT_THAT(first_line(error_of(def)),
+              HasSubstr("test.yaml:7:9: expected a one-entry map 'name: expression' for "
+                        "definition 1 of phase 'motion', got 2 entries"));
+}
+
+TEST(ProblemFileErrors, EmptyBounds) {
+  std::string text = kDoubleIntegrator;
+  text.replace(text.find("    bounds:\n"), 12, "    bounds:\n      states: {v: [2, 1]}\n");
+  EXPECT_EQ(first_line(error_of(text)),
+            "test.yaml:10:19: the bounds of state 'v' in 'states' of the bounds of phase 'motion' "
+            "are empty: lower 2 > upper 1");
+  EXPECT_THAT(
+      first_line(error_of("parameters:\n  - {name: k, lower: 3, upper: 1}\n"
+                          "phases: []\n")),
+      HasSubstr("test.yaml:2:22: the bounds of parameter 'k' are empty: lower 3 > upper 1"));
+  std::string time = kDoubleIntegrator;
+  time.replace(time.find("final: 1}"), 9, "final: {lower: 2, upper: 1}}");
+  EXPECT_THAT(first_line(error_of(time)),
+              HasSubstr("the bounds of the final time of phase 'motion' are empty: lower 2 > "
+                        "upper 1"));
+  std::string path = kDoubleIntegrator;
+  path.replace(path.find("    time"), 0,
+               "    path:\n      - {expression: u, lower: 1, upper: 0}\n");
+  EXPECT_THAT(first_line(error_of(path)),
+              HasSubstr("test.yaml:9:32: the bounds of phase 'motion' path constraint 'path_1' "
+                        "are empty: lower 1 > upper 0"));
+}
+
+TEST(ProblemFileErrors, BoundaryValuesOutsideTheirBounds) {
+  std::string text = kDoubleIntegrator;
+  text.replace(text.find("    bounds:\n"), 12, "    bounds:\n      states: {x: [0, 0.5]}\n");
+  EXPECT_EQ(first_line(error_of(text)),
+            "test.yaml:12:18: the final value 1 of state 'x' lies outside its bounds [0, 0.5] "
+            "(given on line 10)");
+  std::string guess = kDoubleIntegrator;
+  guess.replace(guess.find("final: 1}"), 9, "final: {lower: 1, upper: 2, guess: 3}}");
+  EXPECT_THAT(first_line(error_of(guess)),
+              HasSubstr("the guess 3 of the final time of phase 'motion' lies outside its bounds "
+                        "[1, 2]"));
+}
+
+TEST(ProblemFileErrors, MissingRequiredKeysAreReportedAtTheParent) {
+  std::string text = kDoubleIntegrator;
+  text.replace(text.find("    time: {initial: 0, final: 1}\n"), 33, "    time: {initial: 0}\n");
+  EXPECT_EQ(first_line(error_of(text)),
+            "test.yaml:8:11: missing required key 'final' in the time of phase 'motion'");
+  std::string dyn = kDoubleIntegrator;
+  dyn.replace(dyn.find("{x: v, v: u}"), 12, "{x: v}");
+  EXPECT_EQ(first_line(error_of(dyn)),
+            "test.yaml:6:15: the dynamics of phase 'motion' has no expression for state 'v'; "
+            "every state needs one");
+  EXPECT_EQ(first_line(error_of("name: x\n")),
+            "test.yaml:1:1: missing required key: a problem file needs 'model' (a built-in model) "
+            "or 'phases' (a model of expressions)");
+  EXPECT_THAT(first_line(error_of("")), HasSubstr("the file is empty"));
+  std::string second = kDoubleIntegrator + R"(  - name: again
+    states: [x]
+    dynamics: {x: 1}
+    time: {final: 2}
+)";
+  EXPECT_THAT(first_line(error_of(second)),
+              HasSubstr("test.yaml:15:11: missing required key 'initial' in the time of phase "
+                        "'again' (only the first phase starts at 0 by default)"));
+}
+
+TEST(ProblemFileErrors, NamesAreChecked) {
+  std::string t = kDoubleIntegrator;
+  t.replace(t.find("controls: [u]"), 13, "controls: [t]");
+  EXPECT_THAT(first_line(error_of(t)),
+              HasSubstr("test.yaml:5:16: 't' is the time in phase 'motion'; choose another name"));
+  std::string dup = kDoubleIntegrator;
+  dup.replace(dup.find("controls: [u]"), 13, "controls: [x]");
+  EXPECT_THAT(first_line(error_of(dup)),
+              HasSubstr("duplicate name 'x' in the states and controls of phase 'motion'"));
+  std::string fn = kDoubleIntegrator;
+  fn.replace(fn.find("controls: [u]"), 13, "controls: [sin]");
+  EXPECT_THAT(first_line(error_of(fn)), HasSubstr("test.yaml:5:16: phase 'motion': 'sin' is "
+                                                  "reserved for the built-in function"));
+  std::string bad = kDoubleIntegrator;
+  bad.replace(bad.find("controls: [u]"), 13, "controls: [2u]");
+  EXPECT_THAT(first_line(error_of(bad)),
+              HasSubstr("an entry of the controls of phase 'motion' must be a name of letters"));
+}
+
+TEST(ProblemFileErrors, MalformedYamlHasAPosition) {
+  const auto e = error_of("model: bryson_denham\ngrid: {intervals: 4\n");
+  EXPECT_EQ(e.where().path, "test.yaml");
+  EXPECT_GT(e.where().line, 0);
+  EXPECT_THAT(e.reason(), HasSubstr("malformed YAML"));
+  EXPECT_THROW(dcol::io::load_problem_file("/nonexistent/p.yaml"), ProblemFileError);
+}
+
+// ---- Non-finite values ----------------------------------------------------------------------
+
+TEST(ProblemFile, NonFiniteValuesNameTheExpressionAndTheDefinition) {
+  std::string text = kDoubleIntegrator;
+  text.replace(text.find("    dynamics: {x: v, v: u}"), 26,
+               "    definitions:\n      - r: log(x - 2)\n    dynamics: {x: v, v: u + r}");
+  ProblemFile f = parse(text);
+  const auto s = dcol::solve(f.problem, f.solve);
+  ASSERT_EQ(s.status, dcol::nlp::SolveStatus::kEvaluationError);
+  EXPECT_THAT(s.message, HasSubstr("function 'phase 'motion' dynamics'"));
+  const auto why = dcol::io::explain_non_finite(f.expressions, s.message);
+  ASSERT_TRUE(why.has_value());
+  EXPECT_THAT(*why, HasSubstr("test.yaml:8:25: phase 'motion' dynamics of 'v' is not finite"));
+  EXPECT_THAT(*why, HasSubstr("at (x = 0, v = 0, u = 0, t = 0)"));
+  EXPECT_THAT(*why, HasSubstr("definition 'r' is nan: log(-2) at column 1 of definition 'r' "
+                              "(definition at test.yaml:7:12)"));
+  // Without the transcription's message, the watch's last event at a finite point.
+  const auto watched = dcol::io::explain_non_finite(f.expressions);
+  ASSERT_TRUE(watched.has_value());
+  EXPECT_THAT(*watched, HasSubstr("definition 'r' is nan: log("));
+}
+
+// ---- Hash, result file and trajectory table -------------------------------------------------
+
+TEST(ProblemFile, HashIsFnv1a64) {
+  EXPECT_EQ(dcol::io::fnv1a64_hex(""), "cbf29ce484222325");
+  EXPECT_EQ(dcol::io::fnv1a64_hex("a"), "af63dc4c8601ec8c");
+  EXPECT_EQ(dcol::io::fnv1a64_hex("foobar"), "85944171f73967e8");
+  EXPECT_EQ(parse("model: bryson_denham\n").hash, dcol::io::fnv1a64_hex("model: bryson_denham\n"));
+}
+
+TEST(ResultFile, SectionsJoinTheSolutionAndReadBack) {
+  const auto s = dcol::solve(dcol::models::two_phase_min_time(), {});
+  ASSERT_TRUE(s.succeeded());
+  dcol::io::ResultFile r(s);
+  r.add_section("input", [](dcol::io::JsonWriter& w) {
+    w.begin_object();
+    w.field("file", "/x/p.yaml");
+    w.field("name", "two");
+    w.field("hash", "0123");
+    w.end_object();
+  });
+  r.add_section("extra", [](dcol::io::JsonWriter& w) { w.value(42); });
+  EXPECT_THROW(r.add_section("objective", [](dcol::io::JsonWriter& w) { w.value(1); }),
+               dcol::Error);
+  EXPECT_THROW(r.add_section("extra", [](dcol::io::JsonWriter& w) { w.value(1); }), dcol::Error);
+  const std::string dir = temp_dir("result");
+  const std::string path = dir + "/result.json";
+  r.write_file(path);
+  const std::string text = read_text(path);
+  EXPECT_THAT(text, HasSubstr("\"extra\": 42\n}"));
+  const auto back = dcol::solution::read_json(path);
+  EXPECT_EQ(back.objective, s.objective);
+  ASSERT_EQ(back.phases.size(), 2u);
+  EXPECT_EQ(back.phases[1].tf, s.phases[1].tf);
+  const auto summary = dcol::io::read_result_summary(path);
+  EXPECT_EQ(summary.status, "solved");
+  EXPECT_EQ(summary.input_file, "/x/p.yaml");
+  EXPECT_EQ(summary.name, "two");
+  EXPECT_FALSE(fs::exists(path + ".partial"));
+  // solution_keys() lists exactly the top-level keys write_json writes.
+  std::ostringstream plain;
+  dcol::solution::write_json(plain, s);
+  std::vector<std::string> keys;
+  std::istringstream lines(plain.str());
+  for (std::string l; std::getline(lines, l);) {
+    if (l.size() > 3 && l.compare(0, 3, "  \"") == 0)
+      keys.push_back(l.substr(3, l.find('"', 3) - 3));
+  }
+  EXPECT_EQ(keys, dcol::io::solution_keys());
+}
+
+TEST(TrajectoryTable, GroupsUnitePhasesAndSampleThePathConstraints) {
+  const ProblemFile f = parse(R"(phases:
+  - name: a
+    states: [x]
+    controls: [u]
+    dynamics: {x: u}
+    path: [{name: twice, expression: 2*x + t, upper: 10}]
+    objective: {lagrange: u^2}
+    time: {initial: 0, final: 1}
+    bounds: {initial: {x: 0}}
+  - name: b
+    states: [x, y]
+    controls: [u]
+    dynamics: {x: u, y: x}
+    objective: {lagrange: u^2}
+    time: {initial: 1, final: 2}
+    bounds: {final: {x: 1}}
+linkages:
+  - between: [a, b]
+    continuity: false
+    constraints: [{expression: x_0 - x_f, equals: 0}, {expression: y_0, equals: 0}]
+grid: {intervals: 4}
+)");
+  const auto s = dcol::solve(f.problem, f.solve);
+  ASSERT_TRUE(s.succeeded()) << s.message;
+  dcol::io::TrajectoryTable table(s, 2);
+  table.add_group(dcol::io::state_group(s));
+  table.add_group(dcol::io::control_group(s));
+  table.add_group(dcol::io::path_group(s, f.problem));
+  EXPECT_EQ(table.columns(table.groups()[0]), (std::vector<std::string>{"x", "y"}));
+  EXPECT_EQ(table.columns(table.groups()[2]), (std::vector<std::string>{"path.twice"}));
+  auto clash = dcol::io::state_group(s);
+  clash.name = "again";
+  EXPECT_THROW(table.add_group(clash), dcol::Error);
+  std::ostringstream csv;
+  table.write_csv(csv);
+  std::istringstream in(csv.str());
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "phase,t,x,y,u,path.twice");
+  std::vector<std::string> rows;
+  while (std::getline(in, line)) rows.push_back(line);
+  ASSERT_EQ(rows.size(), 2u * (4 * 2 + 1));
+  // Phase a has no y, phase b no path constraint: their cells are empty.
+  EXPECT_THAT(rows[0], ::testing::StartsWith("a,0,0,,"));
+  EXPECT_THAT(rows[9], ::testing::EndsWith(","));
+  // path.twice = 2 x + t at the last row of phase a (t = 1).
+  const std::string last = rows[8];
+  const double x = std::stod(last.substr(4, last.find(',', 4) - 4));
+  const double twice = std::stod(last.substr(last.rfind(',') + 1));
+  EXPECT_NEAR(twice, 2 * x + 1, 1e-9);
+}
+
+// ---- The shipped problem files --------------------------------------------------------------
+
+struct Shipped {
+  const char* file;
+  double optimum;    // analytic (or, for hypersensitive, the long-horizon limit)
+  double tolerance;  // of the discrete optimum against it
+};
+
+class ShippedProblems : public ::testing::TestWithParam<Shipped> {};
+
+// The built-in model and its expression twin reach the same discrete optimum (to 1e-7 relative,
+// Hermite-Simpson), near the analytic one.
+TEST_P(ShippedProblems, BuiltinAndExpressionsReachTheSameOptimum) {
+  const Shipped c = GetParam();
+  const ProblemFile builtin = dcol::io::load_problem_file(kData + "/problems/" + c.file);
+  const ProblemFile expressions =
+      dcol::io::load_problem_file(kData + "/problems/expressions/" + c.file);
+  ASSERT_FALSE(builtin.builtin.empty());
+  ASSERT_TRUE(expressions.builtin.empty());
+  ASSERT_EQ(builtin.problem.num_phases(), expressions.problem.num_phases());
+  for (std::size_t i = 0; i < builtin.solve.grids.size(); ++i) {
+    EXPECT_EQ(builtin.solve.grids[i].scheme, expressions.solve.grids[i].scheme);
+    EXPECT_EQ(builtin.solve.grids[i].mesh.nodes(), expressions.solve.grids[i].mesh.nodes());
+  }
+  const auto a = dcol::solve(builtin.problem, builtin.solve);
+  const auto b = dcol::solve(expressions.problem, expressions.solve);
+  ASSERT_TRUE(a.succeeded()) << a.message;
+  ASSERT_TRUE(b.succeeded()) << b.message;
+  EXPECT_NEAR(b.objective, a.objective, 1e-7 * std::abs(a.objective));
+  EXPECT_NEAR(a.objective, c.optimum, c.tolerance);
+  for (std::size_t i = 0; i < a.phases.size(); ++i) {
+    EXPECT_NEAR(b.phases[i].tf, a.phases[i].tf, 1e-7 * std::abs(a.phases[i].tf));
+    EXPECT_NEAR((b.phases[i].states - a.phases[i].states).lpNorm<Eigen::Infinity>(), 0.0, 1e-6);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Files, ShippedProblems,
+                         ::testing::Values(Shipped{"brachistochrone.yaml",
+                                                   std::sqrt(dcol::models::kPi), 1e-8},
+                                           Shipped{"double_integrator_min_time.yaml", 2.0, 1e-7},
+                                           Shipped{"double_integrator_min_energy.yaml", 6.0, 1e-8},
+                                           Shipped{"bryson_denham.yaml", 4.0, 1e-6},
+                                           Shipped{"two_phase_min_time.yaml", 2.0, 1e-7},
+                                           Shipped{"hypersensitive.yaml", 3.3620569049, 3e-4}),
+                         [](const ::testing::TestParamInfo<Shipped>& info) {
+                           std::string n = info.param.file;
+                           return n.substr(0, n.find('.'));
+                         });
+
+TEST(ShippedProblems, CartPoleParsesAndSolves) {
+  const ProblemFile f = dcol::io::load_problem_file(kData + "/problems/examples/cart_pole.yaml");
+  EXPECT_EQ(f.problem.phase(0).state_names(),
+            (std::vector<std::string>{"pos", "q", "vel", "omega"}));
+  const auto s = dcol::solve(f.problem, f.solve);
+  ASSERT_TRUE(s.succeeded()) << s.message;
+  EXPECT_NEAR(s.phases[0].state(2.0)[1], dcol::models::kPi, 1e-8);
+  EXPECT_NEAR(s.phases[0].state(2.0)[0], 1.0, 1e-8);
+  EXPECT_GT(s.objective, 0.0);
+}
+
+}  // namespace

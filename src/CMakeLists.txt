@@ -18,6 +18,7 @@ add_library(dcol SHARED
   seed/rest_to_rest.cpp
   models/shuttle_arm.cpp
   models/shuttle_problems.cpp
+  models/shuttle_seed.cpp
   ocp/phase.cpp
   ocp/problem.cpp
   transcription/mesh.cpp

@@ -24,6 +24,7 @@ dcol_add_test(solution)
 dcol_add_test(adjoints)
 dcol_add_test(refinement)
 dcol_add_test(continuation)
+dcol_add_test(shuttle_problems)
 dcol_add_test(expression)
 # Problem files and the dcol command-line tool (in-process through dcol_cli_core, and the binary).
 dcol_add_test(problem_file)

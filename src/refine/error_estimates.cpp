@@ -59,7 +59,7 @@ std::vector<PhaseEstimates> estimate_errors(const ocp::Problem& problem,
       weight = weight.cwiseMax(VectorXd::Ones(nx) + traj.derivatives.col(k).cwiseAbs());
     }
     auto residual = [&](double t) -> VectorXd {
-      const VectorXd x = traj.state(t), u = traj.scheme_control(t);
+      const VectorXd x = traj.state(t), u = traj.control(t);
       eval.dynamics(x, u, p, t, f);
       return traj.state_rate(t) - f;
     };
@@ -80,8 +80,8 @@ std::vector<PhaseEstimates> estimate_errors(const ocp::Problem& problem,
         const double s = 0.25 * l;
         const VectorXd r = residual(t);
         e.defect = std::max(e.defect, r.cwiseAbs().maxCoeff());
-        // Controls are clamped into their bounds when reported and simulated; only states and
-        // path constraints can be violated between the nodes.
+        // Control bounds are left out: between the nodes only the interpolant overshoots them
+        // (the NLP's controls meet them), and refining does not remove that.
         const VectorXd x = traj.state(t), u = traj.control(t);
         double viol = violation_of(x, phase.state_lower(), phase.state_upper());
         // Complementarity between the nodes: a multiplier density (interpolated) times the

@@ -128,6 +128,7 @@ RefinementResult solve_with_refinement(const ocp::Problem& problem, const SolveO
     for (const auto& g : o.grids) r.intervals += g.mesh.intervals();
     if (!s.succeeded()) {
       result.history.push_back(r);
+      if (refinement.on_round) refinement.on_round(r);
       result.solution = std::move(s);
       result.stop_reason =
           "round " + std::to_string(round) + " did not converge: " + result.solution.message;
@@ -145,6 +146,7 @@ RefinementResult solve_with_refinement(const ocp::Problem& problem, const SolveO
       }
     }
     result.history.push_back(r);
+    if (refinement.on_round) refinement.on_round(r);
     result.solution = s;
     const bool scheme_pending = refinement.trapezoidal_first && round == 0 &&
                                 std::any_of(target.begin(), target.end(),

@@ -47,13 +47,13 @@ VectorXd PhaseTrajectory::state_rate(double t) const {
   return (d00 * xa + d01 * xb) / h + d10 * fa + d11 * fb;
 }
 
-VectorXd PhaseTrajectory::control(double t) const {
-  VectorXd u = scheme_control(t);
+VectorXd PhaseTrajectory::admissible_control(double t) const {
+  VectorXd u = control(t);
   if (control_lower.size() == u.size()) u = u.cwiseMax(control_lower).cwiseMin(control_upper);
   return u;
 }
 
-VectorXd PhaseTrajectory::scheme_control(double t) const {
+VectorXd PhaseTrajectory::control(double t) const {
   double s = 0.0;
   const int k = locate(t, s);
   const auto ua = controls.col(k), ub = controls.col(k + 1);

@@ -46,6 +46,9 @@ struct BuiltinModel {
   std::vector<ModelArgument> arguments;
   // Builds the problem; may throw InputError for argument values it cannot use.
   std::function<ocp::Problem(const ModelArguments&)> make;
+  // Optional: the model's seeder, a near-time-optimal guess per phase (with the final time guess
+  // in the guess's last time), used by `seed:` in problem files and by `dcol seed`.
+  std::function<std::vector<ocp::Guess>(const ModelArguments&)> seed;
 };
 
 class ModelRegistry {

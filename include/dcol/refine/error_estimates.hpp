@@ -3,8 +3,8 @@
 //  - defect: the paper's ODE defect d(t) = max_j |x_app,j'(t) - f_j(x_app, u_app, p, t)| at the
 //    check points t_k + l/4 h_k, l = 0..4 (zero at the nodes, and at Hermite-Simpson midpoints,
 //    by construction; l = 1 and 3 carry the information);
-//  - violation: the largest path-constraint or state-bound violation at the same points (controls
-//    are clamped into their bounds when reported);
+//  - violation: the largest path-constraint or state-bound violation at the same points (not the
+//    control bounds, which only the interpolant can overshoot between the nodes);
 //  - optimality, optimality_bound: the paper's estimate of the objective's error on the interval,
 //    w_k = int lambda^T (x_app' - f) dt + int eta^T g dt by the trapezoidal rule on the check
 //    points, signed and with absolute values inside (an upper bound). Here g is each inequality's
@@ -13,8 +13,7 @@
 //    that the NLP enforces only at the nodes. It is large where a constraint becomes active or
 //    inactive inside an interval (junctions, bang-bang switches), where the ODE defect alone can
 //    be small;
-//  - relative: Betts' relative local error (with the scheme's own, unclamped, control
-//    interpolant), max_i int |x_app,i' - f_i| dt / (1 + w_i), the integral
+//  - relative: Betts' relative local error, max_i int |x_app,i' - f_i| dt / (1 + w_i), the integral
 //    by composite Simpson on 16 panels (of higher order than any scheme here), w_i the largest
 //    |x_i| or |f_i| over the nodes.
 #pragma once

@@ -13,6 +13,7 @@
 // after it the requested scheme.
 #pragma once
 
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -27,6 +28,8 @@ enum class Criterion {
   kDefect,         // the paper's maximum ODE defect at the check points
 };
 
+struct RefinementRound;
+
 struct RefinementOptions {
   double tolerance = 1e-6;
   Criterion criterion = Criterion::kRelativeError;
@@ -39,6 +42,8 @@ struct RefinementOptions {
   int max_insert = 5;        // per interval and round
   double safety = 0.1;
   bool trapezoidal_first = false;
+  // Optional: called with each round's record as soon as it is complete (for progress reports).
+  std::function<void(const RefinementRound&)> on_round;
 };
 
 struct RefinementRound {

@@ -2,9 +2,10 @@
 //  - trapezoidal: states quadratic (x' = f at both nodes' linear blend), controls linear;
 //  - separated Hermite-Simpson: states cubic Hermite, controls quadratic through the midpoint;
 //  - compressed Hermite-Simpson: states cubic Hermite, controls linear.
-// Times are absolute; queries outside [t0, tf] are clamped to the ends. Interpolated controls are
-// clamped to the control bounds when those are known: the NLP enforces them only at its points,
-// and a quadratic through a bang-bang switch would overshoot between them.
+// Times are absolute; queries outside [t0, tf] are clamped to the ends. The NLP enforces control
+// bounds only at its points: a quadratic control through a bang-bang switch overshoots between
+// them. control() is the scheme's own interpolant (what the collocation equations integrate, and
+// what simulation and error estimates use); admissible_control() clamps it into the bounds.
 #pragma once
 
 #include <string>
@@ -52,8 +53,8 @@ class PhaseTrajectory {
 
   VectorXd state(double t) const;
   VectorXd control(double t) const;
-  // The scheme's own control interpolant, not clamped: what the collocation equations integrate.
-  VectorXd scheme_control(double t) const;
+  // control(t) clamped into the control bounds (when known).
+  VectorXd admissible_control(double t) const;
   // The interpolant's time derivative (for defect estimates).
   VectorXd state_rate(double t) const;
   void sample(const VectorXd& times, MatrixXd& states_out, MatrixXd& controls_out) const;

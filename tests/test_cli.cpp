@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -100,7 +101,7 @@ TEST(Cli, HelpForEveryCommand) {
   EXPECT_EQ(main.code, 0);
   EXPECT_THAT(main.out, HasSubstr("solve FILE"));
   EXPECT_THAT(main.out, HasSubstr("simulate RESULT"));
-  for (const std::string c : {"solve", "check", "plot", "simulate"}) {
+  for (const std::string c : {"solve", "check", "seed", "plot", "simulate"}) {
     const CliRun r = run({c, "--help"});
     EXPECT_EQ(r.code, 0) << c;
     EXPECT_THAT(r.out, HasSubstr("usage: dcol " + c)) << c;
@@ -162,15 +163,28 @@ TEST(CliSolve, WritesTheResultFolder) {
   const auto summary = dcol::io::read_result_summary(dir + "/result.json");
   EXPECT_EQ(summary.input_file, fs::absolute(file).lexically_normal().string());
   EXPECT_EQ(summary.trajectory_file, "trajectory.csv");
-  ASSERT_EQ(summary.trajectory_columns.size(), 3u);
+  // States, controls, path constraints (none here), costates and the Hamiltonian.
+  ASSERT_EQ(summary.trajectory_columns.size(), 5u);
   EXPECT_EQ(summary.trajectory_columns[0].second, (std::vector<std::string>{"x", "y", "v"}));
+  EXPECT_EQ(summary.trajectory_columns[3].first, "costates");
+  EXPECT_EQ(summary.trajectory_columns[4].second, (std::vector<std::string>{"hamiltonian"}));
+  // The checks of every solve: simulation, margins between the nodes, local error estimates.
+  EXPECT_THAT(json, HasSubstr("\"simulation\": {\n    \"done\": true,\n    \"integrated\": true"));
+  EXPECT_THAT(json, HasSubstr("\"between_nodes\": {\n    \"checked\": true"));
+  EXPECT_THAT(json, HasSubstr("\"name\": \"state 'v' bounds\""));
+  EXPECT_THAT(json, HasSubstr("\"error_estimates\": [\n    {\n      \"phase\": \"slide\""));
+  EXPECT_THAT(json, Not(HasSubstr("\"refinement\"")));
+  EXPECT_THAT(json, Not(HasSubstr("\"continuation\"")));
 
   const std::string csv = read_text(dir + "/trajectory.csv");
-  EXPECT_EQ(csv.substr(0, csv.find('\n')), "phase,t,x,y,v,theta");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "phase,t,x,y,v,theta,lambda_x,lambda_y,lambda_v,hamiltonian");
   EXPECT_EQ(count_lines(csv), 1 + 40 * 10 + 1);
   EXPECT_TRUE(fs::is_regular_file(dir + "/states.png"));
   EXPECT_TRUE(fs::is_regular_file(dir + "/controls.png"));
   EXPECT_FALSE(fs::exists(dir + "/path.png"));  // the model has no path constraints
+  EXPECT_TRUE(fs::is_regular_file(dir + "/costates.png"));
+  EXPECT_TRUE(fs::is_regular_file(dir + "/hamiltonian.png"));
   EXPECT_TRUE(fs::is_regular_file(dir + "/plots.gp"));
 }
 
@@ -323,17 +337,309 @@ output: {samples_per_interval: 2}
   const std::string out = (fs::current_path() / "results" / "capped").string();
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string csv = read_text(out + "/trajectory.csv");
-  EXPECT_EQ(csv.substr(0, csv.find('\n')), "phase,t,x,v,u,path.speed");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "phase,t,x,v,u,path.speed,lambda_x,lambda_v,hamiltonian");
   EXPECT_EQ(count_lines(csv), 1 + 10 * 2 + 1);
   // The speed bound is active: v^2 reaches 1.2 (unconstrained, the peak would be 1.5^2).
   double peak = 0.0;
   std::istringstream in(csv);
   std::string line;
   std::getline(in, line);
-  while (std::getline(in, line)) peak = std::max(peak, std::stod(line.substr(line.rfind(',') + 1)));
+  while (std::getline(in, line)) {
+    std::istringstream cells(line);
+    std::string cell;
+    for (int i = 0; i <= 5; ++i) std::getline(cells, cell, ',');
+    peak = std::max(peak, std::stod(cell));
+  }
   EXPECT_NEAR(peak, 1.2, 1e-6);
   EXPECT_TRUE(fs::is_regular_file(out + "/path.png"));
   fs::remove_all(out);
+}
+
+// ---- Refinement, continuation, seeds, sweeps --------------------------------------------------
+
+// A number from result.json at a path of keys and array indices.
+double json_number(const std::string& file, const std::vector<std::string>& path) {
+  YAML::Node n = YAML::LoadFile(file);
+  for (const std::string& key : path) {
+    const bool index = !key.empty() && key.find_first_not_of("0123456789") == std::string::npos;
+    const YAML::Node child = index ? YAML::Node(n[std::stoi(key)]) : YAML::Node(n[key]);
+    n.reset(child);  // rebinds; `n = child` would write through
+  }
+  return n.as<double>();
+}
+
+std::string json_text(const std::string& file, const std::vector<std::string>& path) {
+  YAML::Node n = YAML::LoadFile(file);
+  for (const std::string& key : path) {
+    const bool index = !key.empty() && key.find_first_not_of("0123456789") == std::string::npos;
+    const YAML::Node child = index ? YAML::Node(n[std::stoi(key)]) : YAML::Node(n[key]);
+    n.reset(child);  // rebinds; `n = child` would write through
+  }
+  return n.as<std::string>();
+}
+
+TEST(CliRefinement, RoundsUntilTheToleranceIsMet) {
+  const std::string dir = temp_dir("refine");
+  write_text(dir + "/p.yaml",
+             "model: brachistochrone\ngrid: {intervals: 10}\n"
+             "solver: {tolerance: 1e-10}\n"
+             "refinement: {tolerance: 1e-8, max_rounds: 6}\n");
+  const CliRun r = run({"solve", dir + "/p.yaml", "-o", dir + "/out", "--no-plots"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  // Each round is announced on stderr as it ends.
+  EXPECT_THAT(r.err, HasSubstr("round 0: 10 intervals, max error "));
+  EXPECT_THAT(r.err, HasSubstr("round 1: "));
+  EXPECT_THAT(r.err, HasSubstr("refinement: tolerance met after "));
+  EXPECT_THAT(r.out, HasSubstr("  refinement: tolerance met after "));
+  const std::string json = dir + "/out/result.json";
+  EXPECT_NEAR(json_number(json, {"objective"}), std::sqrt(dcol::models::kPi), 1e-8);
+  EXPECT_EQ(json_text(json, {"refinement", "stop_reason"}), "tolerance met");
+  EXPECT_EQ(json_text(json, {"refinement", "converged"}), "true");
+  const YAML::Node rounds = YAML::LoadFile(json)["refinement"]["rounds"];
+  ASSERT_GE(rounds.size(), 2u);
+  EXPECT_EQ(rounds[0]["intervals"].as<int>(), 10);
+  EXPECT_GT(rounds[0]["max_error"].as<double>(), 1e-8);
+  EXPECT_LE(rounds[rounds.size() - 1]["max_error"].as<double>(), 1e-8);
+  EXPECT_GT(rounds[rounds.size() - 1]["intervals"].as<int>(), 10);
+  EXPECT_EQ(rounds[0]["status"].as<std::string>(), "solved");
+  EXPECT_EQ(rounds[0]["scheme"].as<std::string>(), "hermite-simpson");
+  // The result is the last round's grid.
+  const auto s = dcol::solution::read_json(json);
+  EXPECT_EQ(s.phases[0].intervals(), rounds[rounds.size() - 1]["intervals"].as<int>());
+  EXPECT_LE(json_number(json, {"error_estimates", "0", "max_relative_error"}), 1e-8);
+}
+
+TEST(CliContinuation, StepsAModelArgumentToTheKnownOptimum) {
+  // Bryson-Denham with l = 0.2 (no active bound arc to speak of), then l = 1/9: J* = 4.
+  const std::string dir = temp_dir("continuation");
+  write_text(dir + "/p.yaml",
+             "model: {builtin: bryson_denham, parameters: {l: 1/9}}\n"
+             "grid: {intervals: 30}\n"
+             "solver: {tolerance: 1e-10, constraint_tolerance: 1e-10}\n"
+             "continuation:\n"
+             "  - {name: loose, model: {parameters: {l: 0.2}}}\n"
+             "  - {name: tight}\n");
+  const CliRun r = run({"solve", dir + "/p.yaml", "-o", dir + "/out", "--no-plots"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("stage 1/2 'loose': built-in model bryson_denham, hermite-simpson "
+                               "on 30 intervals, from the problem's guess\n"));
+  EXPECT_THAT(r.err, HasSubstr("stage 'loose': solved, objective "));
+  EXPECT_THAT(r.err, HasSubstr("stage 2/2 'tight': built-in model bryson_denham, hermite-simpson "
+                               "on 30 intervals, from stage 'loose' (values and multipliers)\n"));
+  EXPECT_THAT(r.out, HasSubstr("  stage loose: solved, objective "));
+  EXPECT_THAT(r.out, HasSubstr("  stage tight: solved, objective 3.99999"));
+  const std::string json = dir + "/out/result.json";
+  EXPECT_NEAR(json_number(json, {"objective"}), 4.0, 1e-5);
+  const YAML::Node c = YAML::LoadFile(json)["continuation"];
+  EXPECT_TRUE(c["succeeded"].as<bool>());
+  ASSERT_EQ(c["stages"].size(), 2u);
+  EXPECT_EQ(c["stages"][0]["name"].as<std::string>(), "loose");
+  EXPECT_EQ(c["stages"][0]["status"].as<std::string>(), "solved");
+  // l = 0.2 > 1/6: the bound is inactive and J = 2 (the unconstrained optimum, to the grid).
+  EXPECT_NEAR(c["stages"][0]["objective"].as<double>(), 2.0, 0.25);
+  EXPECT_NEAR(c["stages"][1]["objective"].as<double>(), 4.0, 1e-5);
+  EXPECT_GT(c["stages"][1]["iterations"].as<int>(), 0);
+  EXPECT_EQ(json_number(json, {"iterations"}), c["stages"][1]["iterations"].as<int>());
+}
+
+TEST(CliContinuation, StepsAConstantOfAnExpressionModel) {
+  const std::string dir = temp_dir("continuation_constant");
+  write_text(dir + "/p.yaml", read_text(problem("expressions/bryson_denham.yaml")) +
+                                  "continuation:\n"
+                                  "  - {name: wide, constants: {l: 0.15}, "
+                                  "grid: {scheme: trapezoidal}}\n"
+                                  "  - {name: narrower, constants: {l: 0.13}}\n"
+                                  "  - {name: final, warm_start_multipliers: false}\n");
+  const CliRun r = run({"solve", dir + "/p.yaml", "-o", dir + "/out", "-q", "--no-plots"});
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string json = dir + "/out/result.json";
+  const YAML::Node stages = YAML::LoadFile(json)["continuation"]["stages"];
+  ASSERT_EQ(stages.size(), 3u);
+  // J* = 4 / (9 l) for l <= 1/6.
+  // The first stage is trapezoidal: second order.
+  EXPECT_NEAR(stages[0]["objective"].as<double>(), 4.0 / (9.0 * 0.15), 5e-2);
+  EXPECT_NEAR(stages[1]["objective"].as<double>(), 4.0 / (9.0 * 0.13), 1e-4);
+  EXPECT_NEAR(stages[2]["objective"].as<double>(), 4.0, 1e-5);
+  EXPECT_FALSE(stages[2]["warm_start_multipliers"].as<bool>());
+  EXPECT_NEAR(json_number(json, {"objective"}), 4.0, 1e-5);
+}
+
+TEST(CliContinuation, AFailingStageEndsTheRunAndIsNamed) {
+  const std::string dir = temp_dir("continuation_fail");
+  write_text(dir + "/p.yaml",
+             "model: bryson_denham\n"
+             "continuation:\n"
+             "  - {name: short, solver: {max_iterations: 1}}\n"
+             "  - {name: never}\n");
+  const CliRun r = run({"solve", dir + "/p.yaml", "-o", dir + "/out", "-q", "--no-plots"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_THAT(r.out, HasSubstr("NOT solved (maximum iterations reached)"));
+  EXPECT_THAT(r.out, HasSubstr("  stage never: not run\n"));
+  EXPECT_THAT(r.out, HasSubstr("  stage 'short' failed: "));
+  const std::string json = dir + "/out/result.json";
+  EXPECT_EQ(json_number(json, {"exit_code"}), 1);
+  const YAML::Node c = YAML::LoadFile(json)["continuation"];
+  EXPECT_FALSE(c["succeeded"].as<bool>());
+  EXPECT_EQ(c["stages"][1]["status"].as<std::string>(), "not run");
+}
+
+TEST(CliSeed, TheSeederStartsTheSolveAndSavesIterations) {
+  const std::string dir = temp_dir("seed_solve");
+  const std::string base = "model: planar_obstacles_example\ngrid: {intervals: 40}\n";
+  write_text(dir + "/linear.yaml", base);
+  write_text(dir + "/seeded.yaml", base + "seed: true\n");
+  const CliRun linear =
+      run({"solve", dir + "/linear.yaml", "-o", dir + "/linear", "-q", "--no-plots"});
+  const CliRun seeded = run({"solve", dir + "/seeded.yaml", "-o", dir + "/seeded", "--no-plots"});
+  ASSERT_EQ(linear.code, 0) << linear.out;
+  ASSERT_EQ(seeded.code, 0) << seeded.err;
+  EXPECT_THAT(seeded.err, HasSubstr("start: the model's seeder (motion time 4.17"));
+  const std::string json = dir + "/seeded/result.json";
+  EXPECT_LT(json_number(json, {"iterations"}),
+            json_number(dir + "/linear/result.json", {"iterations"}));
+  // The seeder's Ipopt options, and the seed section.
+  EXPECT_EQ(json_number(json, {"solver", "ipopt", "mu_init"}), 1e-4);
+  EXPECT_EQ(json_number(json, {"solver", "ipopt", "bound_push"}), 1e-6);
+  EXPECT_EQ(json_text(json, {"seed", "model"}), "planar_obstacles_example");
+  // Options the file sets are kept.
+  write_text(dir + "/own.yaml", base + "seed: true\nsolver: {ipopt: {mu_init: 0.01}}\n");
+  ASSERT_EQ(run({"solve", dir + "/own.yaml", "-o", dir + "/own", "-q", "--no-plots"}).code, 0);
+  EXPECT_EQ(json_number(dir + "/own/result.json", {"solver", "ipopt", "mu_init"}), 0.01);
+}
+
+TEST(CliSeed, TheSeedCommandWritesTheSeedTrajectory) {
+  const std::string dir = temp_dir("seed_command");
+  write_text(dir + "/p.yaml", "model: planar_obstacles_example\n");
+  const CliRun r = run({"seed", dir + "/p.yaml", "-o", dir + "/seed"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("p: seed from model planar_obstacles_example, motion time 4.17"));
+  EXPECT_THAT(r.out, HasSubstr("results in " + dir + "/seed: result.json trajectory.csv"));
+  const std::string csv = read_text(dir + "/seed/trajectory.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "phase,t,x,vx,y,vy,ux,uy");
+  EXPECT_THAT(csv, HasSubstr("\nmotion,0,0,0,4,-0.2,"));
+  const std::string json = dir + "/seed/result.json";
+  const double motion = json_number(json, {"seed", "motion_time"});
+  EXPECT_GT(motion, 3.0);
+  EXPECT_LT(motion, 6.0);
+  EXPECT_EQ(json_number(json, {"seed", "phases", "0", "samples"}), count_lines(csv) - 1);
+  EXPECT_TRUE(fs::is_regular_file(dir + "/seed/states.png"));
+  // `dcol plot` reads the seed's result.
+  EXPECT_EQ(run({"plot", dir + "/seed", "-o", dir + "/plots"}).code, 0);
+  // Models without a seeder are bad input, with a message saying which have one.
+  const CliRun none = run({"seed", problem("bryson_denham.yaml")});
+  EXPECT_EQ(none.code, 2);
+  EXPECT_THAT(none.err, HasSubstr("bryson_denham.yaml: model 'bryson_denham' has no seeder; the "
+                                  "built-in models with seeders are: "));
+  EXPECT_THAT(none.err, HasSubstr("planar_obstacles_example"));
+  EXPECT_EQ(run({"seed", problem("expressions/bryson_denham.yaml")}).code, 2);
+}
+
+std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::istringstream c(line);
+    for (std::string cell; std::getline(c, cell, ',');) cells.push_back(cell);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+TEST(CliSweep, MembersInTwoProcessesAndTheSummary) {
+  dcol::cli::set_executable_path(kBinary);
+  const std::string dir = temp_dir("sweep");
+  write_text(dir + "/p.yaml",
+             "model: brachistochrone\ngrid: {intervals: 30}\n"
+             "solver: {tolerance: 1e-10}\n"
+             "sweep: {argument: xf, values: [0.5, 1, 1.5, 2]}\n");
+  const CliRun r = run({"solve", dir + "/p.yaml", "-o", dir + "/out", "-j", "2", "--no-plots"});
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_THAT(r.err, HasSubstr("chunk 1: members 1-2 in process "));
+  EXPECT_THAT(r.err, HasSubstr("chunk 2: members 3-4 in process "));
+  EXPECT_THAT(r.out, HasSubstr("p: sweep over xf, 4 of 4 members solved\n"));
+  EXPECT_THAT(r.out, HasSubstr(" in 2 processes\n"));
+  const auto rows = csv_rows(read_text(dir + "/out/summary.csv"));
+  ASSERT_EQ(rows.size(), 5u);
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"member", "value", "status", "objective",
+                                               "iterations", "wall_seconds", "folder"}));
+  const double xf[] = {0.5, 1.0, 1.5, 2.0};
+  for (int k = 0; k < 4; ++k) {
+    const auto& row = rows[static_cast<std::size_t>(k + 1)];
+    ASSERT_EQ(row.size(), 7u);
+    EXPECT_EQ(row[0], std::to_string(k + 1));
+    EXPECT_EQ(std::stod(row[1]), xf[k]);
+    EXPECT_EQ(row[2], "solved");
+    EXPECT_NEAR(std::stod(row[3]), std::sqrt(dcol::models::kPi * xf[k]), 1e-7);
+    EXPECT_GT(std::stoi(row[4]), 0);
+    EXPECT_GT(std::stod(row[5]), 0.0);
+    const std::string member = dir + "/out/" + row[6] + "/result.json";
+    ASSERT_TRUE(fs::is_regular_file(member)) << member;
+    EXPECT_EQ(json_number(member, {"sweep", "value"}), xf[k]);
+    EXPECT_EQ(json_number(member, {"final_times", "0"}), json_number(member, {"objective"}));
+  }
+  EXPECT_EQ(rows[1][6], "member_1_0.5");
+  // The first member of each chunk starts cold; the others from their neighbours.
+  const YAML::Node second = YAML::LoadFile(dir + "/out/member_2_1/result.json")["sweep"];
+  EXPECT_EQ(second["warm_start_from"].as<int>(), 1);
+  const YAML::Node third = YAML::LoadFile(dir + "/out/member_3_1.5/result.json")["sweep"];
+  EXPECT_TRUE(third["warm_start_from"].IsNull());
+  const YAML::Node summary = YAML::LoadFile(dir + "/out/summary.json");
+  EXPECT_EQ(summary["argument"].as<std::string>(), "xf");
+  EXPECT_EQ(summary["processes"].as<int>(), 2);
+  EXPECT_EQ(summary["solved"].as<int>(), 4);
+  EXPECT_GT(summary["total_wall_seconds"].as<double>(), 0.0);
+  EXPECT_EQ(summary["members"].size(), 4u);
+  EXPECT_TRUE(fs::is_regular_file(dir + "/out/chunk_2.log"));
+  // In one process, every member after the first starts from its neighbour, and needs fewer
+  // iterations than a cold start.
+  const CliRun one = run({"solve", dir + "/p.yaml", "-o", dir + "/one", "-q", "--no-plots"});
+  ASSERT_EQ(one.code, 0) << one.out;
+  const YAML::Node fourth = YAML::LoadFile(dir + "/one/member_4_2/result.json")["sweep"];
+  EXPECT_EQ(fourth["warm_start_from"].as<int>(), 3);
+  const auto warm = csv_rows(read_text(dir + "/one/summary.csv"));
+  EXPECT_LT(std::stoi(warm[4][4]), std::stoi(rows[4][4]) + 1);
+  EXPECT_LT(std::stoi(warm[3][4]), std::stoi(rows[3][4]));
+  // A member's folder simulates as its own member's problem.
+  const CliRun sim = run({"simulate", dir + "/one/member_4_2", "-q"});
+  EXPECT_EQ(sim.code, 0) << sim.err;
+  EXPECT_THAT(sim.out, HasSubstr("integrated from t = 0 to 2.5066"));
+}
+
+TEST(CliSweep, ExitCodeOneUnlessEveryMemberSolves) {
+  const std::string dir = temp_dir("sweep_fail");
+  write_text(dir + "/p.yaml",
+             "model: brachistochrone\ngrid: {intervals: 20}\n"
+             "sweep: {argument: xf, values: [1, 2], warm_start: none}\n");
+  const CliRun r = run(
+      {"solve", dir + "/p.yaml", "-o", dir + "/out", "-q", "--no-plots", "--max-iterations", "3"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_THAT(r.out, HasSubstr("0 of 2 members solved"));
+  EXPECT_THAT(read_text(dir + "/out/summary.csv"), HasSubstr(",maximum iterations reached,"));
+  // --members: a part of the family, without summary files.
+  const CliRun part =
+      run({"solve", dir + "/p.yaml", "-o", dir + "/part", "-q", "--no-plots", "--members", "2:2"});
+  EXPECT_EQ(part.code, 0) << part.out;
+  EXPECT_TRUE(fs::is_regular_file(dir + "/part/member_2_2/result.json"));
+  EXPECT_FALSE(fs::exists(dir + "/part/member_1_1"));
+  EXPECT_FALSE(fs::exists(dir + "/part/summary.csv"));
+  EXPECT_THAT(run({"solve", dir + "/p.yaml", "--members", "2:3"}).err,
+              HasSubstr("--members 2:3: the sweep has 2 members"));
+  EXPECT_THAT(run({"solve", dir + "/p.yaml", "--members", "2"}).err,
+              HasSubstr("--members needs FIRST:LAST"));
+  EXPECT_THAT(run({"solve", problem("brachistochrone.yaml"), "-j", "2"}).err,
+              HasSubstr("-j runs the members of a sweep in parallel;"));
+}
+
+TEST(CliShuttle, TheShuttleFilesCheck) {
+  // Only validation and the derivatives at the guess (or the seed): the shuttle solves are the
+  // lead's tests.
+  for (const char* f : {"min_energy", "table1", "min_time", "min_time_seeded"}) {
+    const CliRun r = run({"check", problem(std::string("shuttle/") + f + ".yaml"), "-q"});
+    EXPECT_EQ(r.code, 0) << f << "\n" << r.out << r.err;
+    EXPECT_EQ(r.out, "check passed\n") << f;
+  }
 }
 
 // ---- check ----------------------------------------------------------------------------------
@@ -478,6 +784,21 @@ TEST(CliSimulate, FollowsTheCollocatedStates) {
 int exit_code(const std::string& command) {
   const int status = std::system(command.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(CliBinary, ASweepInParallelFromTheBinary) {
+  const std::string dir = temp_dir("binary_sweep");
+  write_text(dir + "/p.yaml",
+             "model: brachistochrone\ngrid: {intervals: 20}\n"
+             "sweep: {argument: g, values: [1, 2, 4]}\n");
+  EXPECT_EQ(exit_code(kBinary + " solve " + dir + "/p.yaml -o " + dir +
+                      "/out -j 3 -q --no-plots "
+                      "> " +
+                      dir + "/out.txt"),
+            0);
+  EXPECT_THAT(read_text(dir + "/out.txt"), HasSubstr("3 of 3 members solved"));
+  EXPECT_TRUE(fs::is_regular_file(dir + "/out/summary.json"));
+  EXPECT_TRUE(fs::is_regular_file(dir + "/out/chunk_3.log"));
 }
 
 TEST(CliBinary, ExitCodes) {

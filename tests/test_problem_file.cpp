@@ -434,15 +434,17 @@ TEST(ProblemFileErrors, UnknownKeysSuggestTheNearest) {
                         "'max_iterations'?)"));
 }
 
-TEST(ProblemFileErrors, ReservedKeysAreUnknownUntilTheyExist) {
-  for (const std::string key : {"refinement", "continuation", "seed"}) {
-    const auto e = error_of("model: bryson_denham\n" + key + ": {}\n");
-    EXPECT_EQ(first_line(e), "test.yaml:2:1: unknown key '" + key +
-                                 "' in the problem file (reserved for a feature that is not "
-                                 "available yet); expected one of: name, description, model, "
-                                 "constants, parameters, phases, linkages, objective_scale, grid, "
-                                 "guess, solver, output");
-  }
+TEST(ProblemFileErrors, TheOnceReservedKeysAreKeys) {
+  // refinement, continuation and seed were reserved before they existed; now they parse.
+  EXPECT_TRUE(parse("model: bryson_denham\nrefinement: {}\n").refinement.has_value());
+  EXPECT_EQ(parse("model: bryson_denham\ncontinuation: [{}]\n").stages.size(), 1u);
+  EXPECT_TRUE(parse("model: planar_obstacles_example\nseed: true\n").seed);
+  const auto e = error_of("model: bryson_denham\nrefinment: {}\n");
+  EXPECT_EQ(first_line(e),
+            "test.yaml:2:1: unknown key 'refinment' in the problem file (did you mean "
+            "'refinement'?); expected one of: name, description, model, constants, parameters, "
+            "phases, linkages, objective_scale, grid, guess, seed, solver, refinement, "
+            "continuation, sweep, output");
 }
 
 TEST(ProblemFileErrors, DuplicateKeys) {
@@ -627,6 +629,375 @@ TEST(ProblemFileErrors, MalformedYamlHasAPosition) {
   EXPECT_GT(e.where().line, 0);
   EXPECT_THAT(e.reason(), HasSubstr("malformed YAML"));
   EXPECT_THROW(dcol::io::load_problem_file("/nonexistent/p.yaml"), ProblemFileError);
+}
+
+// ---- Refinement, continuation, seed, sweep ---------------------------------------------------
+
+TEST(ProblemFileRoute, RefinementOptionsAndDefaults) {
+  const ProblemFile f = parse(
+      "model: brachistochrone\n"
+      "refinement:\n"
+      "  tolerance: 1e-5\n"
+      "  criterion: defect\n"
+      "  violation_tolerance: off\n"
+      "  optimality_tolerance: 1e-3\n"
+      "  max_rounds: 4\n"
+      "  max_intervals: 800\n"
+      "  max_insert: 3\n"
+      "  safety: 0.5\n"
+      "  trapezoidal_first: true\n");
+  ASSERT_TRUE(f.refinement);
+  const dcol::refine::RefinementOptions& r = *f.refinement;
+  EXPECT_EQ(r.tolerance, 1e-5);
+  EXPECT_EQ(r.criterion, dcol::refine::Criterion::kDefect);
+  EXPECT_TRUE(std::isinf(r.violation_tolerance));
+  EXPECT_EQ(r.optimality_tolerance, 1e-3);
+  EXPECT_EQ(r.max_rounds, 4);
+  EXPECT_EQ(r.max_intervals, 800);
+  EXPECT_EQ(r.max_insert, 3);
+  EXPECT_EQ(r.safety, 0.5);
+  EXPECT_TRUE(r.trapezoidal_first);
+  ASSERT_EQ(f.stages.size(), 1u);
+  EXPECT_TRUE(f.stages[0].refinement);
+  EXPECT_EQ(f.stages[0].name, "test");
+  // true: the defaults; false or no key: none; .inf for no optimality limit.
+  const dcol::refine::RefinementOptions defaults;
+  const ProblemFile t = parse("model: brachistochrone\nrefinement: true\n");
+  ASSERT_TRUE(t.refinement);
+  EXPECT_EQ(t.refinement->tolerance, defaults.tolerance);
+  EXPECT_EQ(t.refinement->max_rounds, defaults.max_rounds);
+  EXPECT_TRUE(std::isinf(t.refinement->optimality_tolerance));
+  EXPECT_FALSE(parse("model: brachistochrone\nrefinement: false\n").refinement);
+  EXPECT_FALSE(parse("model: brachistochrone\n").refinement);
+  EXPECT_TRUE(std::isinf(parse("model: brachistochrone\nrefinement: {optimality_tolerance: .inf}\n")
+                             .refinement->optimality_tolerance));
+}
+
+TEST(ProblemFileRoute, RefinementErrorsArePositioned) {
+  const std::string m = "model: brachistochrone\n";
+  EXPECT_EQ(first_line(error_of(m + "refinement: {tolerence: 1e-6}\n")),
+            "test.yaml:2:14: unknown key 'tolerence' in 'refinement' (did you mean "
+            "'tolerance'?); expected one of: tolerance, criterion, violation_tolerance, "
+            "optimality_tolerance, max_rounds, max_intervals, max_insert, safety, "
+            "trapezoidal_first");
+  EXPECT_EQ(first_line(error_of(m + "refinement: {tolerance: -1}\n")),
+            "test.yaml:2:25: 'tolerance' of 'refinement' must be a finite number > 0");
+  EXPECT_EQ(first_line(error_of(m + "refinement: {tolerance: off}\n")),
+            "test.yaml:2:25: 'tolerance' of 'refinement' must be a finite number > 0");
+  EXPECT_THAT(first_line(error_of(m + "refinement: {criterion: relativ}\n")),
+              HasSubstr("test.yaml:2:25: 'criterion' of 'refinement' must be relative or defect, "
+                        "got 'relativ' (did you mean 'relative'?)"));
+  EXPECT_THAT(first_line(error_of(m + "refinement: {max_rounds: two}\n")),
+              HasSubstr("test.yaml:2:26: expected an integer between 1 and 1000 for "
+                        "'max_rounds' of 'refinement', got 'two'"));
+  EXPECT_THAT(first_line(error_of(m + "refinement: {max_rounds: 0}\n")),
+              HasSubstr("'max_rounds' of 'refinement' must lie between 1 and 1000, got 0"));
+  EXPECT_THAT(first_line(error_of(m + "refinement: {safety: 2}\n")),
+              HasSubstr("test.yaml:2:22: 'safety' of 'refinement' must lie in (0, 1]"));
+  EXPECT_THAT(first_line(error_of(m + "refinement: {trapezoidal_first: yes please}\n")),
+              HasSubstr("expected true or false for 'trapezoidal_first' of 'refinement'"));
+  EXPECT_THAT(first_line(error_of(m + "refinement: maybe\n")),
+              HasSubstr("test.yaml:2:13: expected true or false for 'refinement' (true, false or "
+                        "a map of options), got 'maybe'"));
+  EXPECT_THAT(first_line(error_of(m + "refinement: [1, 2]\n")),
+              HasSubstr("test.yaml:2:13: expected a map for 'refinement', got a list"));
+}
+
+// Bryson-Denham as expressions with its bound l a constant, stepped by two stages.
+const std::string kBrysonDenham = R"(name: bd
+constants: {l: 1/9, twice: 2*l}
+phases:
+  - name: motion
+    states: [x, v]
+    controls: [u]
+    dynamics: {x: v, v: u}
+    objective: {lagrange: 0.5*u^2}
+    time: {initial: 0, final: 1}
+    bounds:
+      states: {x: [-inf, l], v: [-twice*20, inf]}
+      initial: {x: 0, v: 1}
+      final: {x: 0, v: -1}
+grid: {intervals: 30}
+solver: {tolerance: 1e-9, ipopt: {mu_strategy: adaptive}}
+refinement: {tolerance: 1e-6}
+)";
+
+TEST(ProblemFileRoute, StagesInheritTheTopLevelKeysAndReplaceTheirOwn) {
+  const ProblemFile f = parse(kBrysonDenham + R"(continuation:
+  - name: loose
+    constants: {l: 0.2}
+    grid: {scheme: trapezoidal}
+    solver: {max_iterations: 50, ipopt: {print_level: 0}}
+    refinement: false
+  - refinement: {max_rounds: 2}
+    warm_start_multipliers: false
+)");
+  EXPECT_TRUE(f.continuation);
+  ASSERT_EQ(f.stages.size(), 2u);
+  const dcol::io::StageFile& loose = f.stages[0];
+  const dcol::io::StageFile& last = f.stages[1];
+  EXPECT_EQ(loose.name, "loose");
+  EXPECT_EQ(last.name, "stage_2");
+  // Constants: the stage's value, and the constants after it follow it.
+  EXPECT_DOUBLE_EQ(loose.problem.phase(0).state_upper()[0], 0.2);
+  EXPECT_DOUBLE_EQ(loose.problem.phase(0).state_lower()[1], -8.0);
+  EXPECT_DOUBLE_EQ(last.problem.phase(0).state_upper()[0], 1.0 / 9.0);
+  // Grid and solver: key by key over the top-level ones.
+  EXPECT_EQ(loose.solve.grids[0].scheme, dcol::transcription::Scheme::kTrapezoidal);
+  EXPECT_EQ(loose.solve.grids[0].mesh.intervals(), 30);
+  EXPECT_EQ(last.solve.grids[0].scheme, dcol::transcription::Scheme::kHermiteSimpsonSeparated);
+  EXPECT_EQ(loose.solve.solver.tolerance, 1e-9);
+  EXPECT_EQ(loose.solve.solver.max_iterations, 50);
+  EXPECT_EQ(loose.solve.solver.ipopt.size(), 2u);
+  EXPECT_EQ(last.solve.solver.max_iterations, 3000);
+  EXPECT_EQ(last.solve.solver.ipopt.size(), 1u);
+  // Refinement: off in the first stage, the top-level options with max_rounds 2 in the second.
+  EXPECT_FALSE(loose.refinement);
+  ASSERT_TRUE(last.refinement);
+  EXPECT_EQ(last.refinement->tolerance, 1e-6);
+  EXPECT_EQ(last.refinement->max_rounds, 2);
+  EXPECT_TRUE(loose.warm_start_multipliers);
+  EXPECT_FALSE(last.warm_start_multipliers);
+  // The file's problem is the last stage's.
+  EXPECT_DOUBLE_EQ(f.problem.phase(0).state_upper()[0], 1.0 / 9.0);
+  EXPECT_EQ(f.refinement->max_rounds, 2);
+}
+
+TEST(ProblemFileRoute, StagesChangeBuiltinModels) {
+  // The same model: parameters by name over the top-level ones.
+  const ProblemFile same = parse(
+      "model: {builtin: brachistochrone, parameters: {xf: 2, g: 3}}\n"
+      "continuation:\n"
+      "  - {model: {parameters: {xf: 1}}}\n"
+      "  - {model: {builtin: brachistochrone, parameters: {g: 1}}}\n"
+      "  - {}\n");
+  ASSERT_EQ(same.stages.size(), 3u);
+  EXPECT_EQ(same.stages[0].arguments.number("xf"), 1.0);
+  EXPECT_EQ(same.stages[0].arguments.number("g"), 3.0);
+  EXPECT_EQ(same.stages[1].arguments.number("xf"), 2.0);
+  EXPECT_EQ(same.stages[1].arguments.number("g"), 1.0);
+  EXPECT_EQ(same.stages[2].arguments.number("xf"), 2.0);
+  EXPECT_EQ(same.stages[2].problem.phase(0).final_state_lower()[0], 2.0);
+  // Another model: its own defaults; an expression file may have built-in stages too.
+  const ProblemFile other = parse(kBrysonDenham +
+                                  "continuation:\n"
+                                  "  - {name: di, model: double_integrator_min_energy}\n"
+                                  "  - {name: bd}\n");
+  EXPECT_EQ(other.stages[0].builtin, "double_integrator_min_energy");
+  EXPECT_EQ(other.stages[1].builtin, "");
+  EXPECT_EQ(other.builtin, "");
+  const ProblemFile next = parse(
+      "model: {builtin: brachistochrone, parameters: {xf: 2}}\n"
+      "continuation:\n"
+      "  - {model: {builtin: bryson_denham, parameters: {l: 0.2}}}\n"
+      "  - {}\n");
+  EXPECT_EQ(next.stages[0].builtin, "bryson_denham");
+  EXPECT_EQ(next.stages[1].builtin, "brachistochrone");
+  EXPECT_EQ(next.builtin, "brachistochrone");
+}
+
+TEST(ProblemFileRoute, StageErrorsArePositioned) {
+  const std::string m = "model: bryson_denham\ncontinuation:\n";
+  EXPECT_EQ(first_line(error_of(m + "  - {name: a, refinment: true}\n")),
+            "test.yaml:3:15: unknown key 'refinment' in stage 1 of 'continuation' (did you mean "
+            "'refinement'?); expected one of: name, model, constants, grid, solver, refinement, "
+            "warm_start_multipliers");
+  EXPECT_EQ(first_line(error_of(m + "  - {name: a}\n  - {guess: {from: x}}\n")),
+            "test.yaml:4:6: 'guess' cannot be set in stage 2 of 'continuation' (it belongs to "
+            "the whole route: give it at the top level); a stage may set: name, model, "
+            "constants, grid, solver, refinement, warm_start_multipliers");
+  EXPECT_THAT(first_line(error_of(m + "  - {name: a}\n  - {name: a}\n")),
+              HasSubstr("test.yaml:4:12: duplicate stage name 'a' (stage 1 has it too)"));
+  EXPECT_THAT(first_line(error_of(m + "  - {name: a b}\n")),
+              HasSubstr("the name of stage 1 of 'continuation' must be letters, digits"));
+  EXPECT_THAT(first_line(error_of(m + "  - 3\n")),
+              HasSubstr("test.yaml:3:5: expected a map for stage 1 of 'continuation', got '3'"));
+  EXPECT_THAT(first_line(error_of("model: bryson_denham\ncontinuation: []\n")),
+              HasSubstr("test.yaml:2:15: 'continuation' needs at least one stage"));
+  EXPECT_THAT(first_line(error_of("model: bryson_denham\ncontinuation: {a: 1}\n")),
+              HasSubstr("expected a list for 'continuation' (a list of stages), got a map"));
+  EXPECT_THAT(first_line(error_of(m + "  - {warm_start_multipliers: sometimes}\n")),
+              HasSubstr("test.yaml:3:30: expected true or false for 'warm_start_multipliers' of "
+                        "stage 'stage_1'"));
+  EXPECT_THAT(first_line(error_of(m + "  - {model: {parameters: {ll: 1}}}\n")),
+              HasSubstr("test.yaml:3:27: unknown parameter 'll' of model 'bryson_denham' (did you "
+                        "mean 'l'?)"));
+  EXPECT_THAT(first_line(error_of(m + "  - {model: {builtin: brachistochrome}}\n")),
+              HasSubstr("test.yaml:3:23: unknown built-in model 'brachistochrome' (did you mean "
+                        "'brachistochrone'?)"));
+  EXPECT_THAT(first_line(error_of(m + "  - {constants: {l: 1}}\n")),
+              HasSubstr("test.yaml:3:6: 'constants' of stage 'stage_1' need a model of "
+                        "expressions; stage 'stage_1' uses the built-in model 'bryson_denham'"));
+  EXPECT_THAT(first_line(error_of(m + "  - {grid: {intervals: 0}}\n")),
+              HasSubstr("test.yaml:3:24: 'intervals' of 'grid' of stage 'stage_1' must lie "
+                        "between 1 and 100000, got 0"));
+  EXPECT_THAT(first_line(error_of(m + "  - {solver: {tolerance: 0}}\n")),
+              HasSubstr("test.yaml:3:26: 'tolerance' of 'solver' of stage 'stage_1' must be a "
+                        "finite number > 0"));
+  EXPECT_THAT(first_line(error_of(kBrysonDenham + "continuation:\n  - {constants: {ll: 1}}\n")),
+              HasSubstr("'ll' in 'constants' of stage 'stage_1' is not a top-level constant (did "
+                        "you mean 'l'?)"));
+  EXPECT_THAT(first_line(error_of(kBrysonDenham + "continuation:\n  - {model: {parameters: "
+                                                  "{l: 1}}}\n")),
+              HasSubstr("missing required key 'builtin' in 'model' of stage 'stage_1' (there is "
+                        "no top-level built-in model"));
+  EXPECT_THAT(first_line(error_of("continuation:\n  - {name: a}\n")),
+              HasSubstr("test.yaml:2:5: missing required key: stage 'a' has no 'model', and the "
+                        "file has neither 'model' nor 'phases'"));
+  // Every stage may name its model, so the top level needs none.
+  EXPECT_EQ(parse("continuation:\n  - {model: bryson_denham}\n").builtin, "bryson_denham");
+}
+
+TEST(ProblemFileRoute, SeedNeedsAModelWithASeeder) {
+  const ProblemFile f = parse("model: planar_obstacles_example\nseed: {from: model}\n");
+  EXPECT_TRUE(f.seed);
+  EXPECT_EQ(f.key_locations.at("seed").str(), "test.yaml:2:7");
+  EXPECT_FALSE(parse("model: planar_obstacles_example\nseed: false\n").seed);
+  EXPECT_THAT(first_line(error_of("model: bryson_denham\nseed: true\n")),
+              HasSubstr("test.yaml:2:7: 'seed' needs a built-in model with a seeder; model "
+                        "'bryson_denham' has none (the models with seeders: "));
+  EXPECT_THAT(first_line(error_of(kDoubleIntegrator + "seed: true\n")),
+              HasSubstr("'seed' needs a built-in model with a seeder; the first stage is a model "
+                        "of expressions"));
+  EXPECT_THAT(first_line(error_of("model: planar_obstacles_example\nseed: {from: file}\n")),
+              HasSubstr("test.yaml:2:14: unknown seed source 'file'; a seed comes from 'model'"));
+  EXPECT_THAT(first_line(error_of("model: planar_obstacles_example\nseed: {form: model}\n")),
+              HasSubstr("unknown key 'form' in 'seed' (did you mean 'from'?)"));
+  EXPECT_THAT(first_line(error_of("model: planar_obstacles_example\nseed: yes\n")),
+              HasSubstr("test.yaml:2:7: expected true or false for 'seed' (true, false or {from: "
+                        "model}), got 'yes'"));
+  EXPECT_THAT(first_line(error_of("model: planar_obstacles_example\nseed: true\nguess: {from: "
+                                  "x}\n")),
+              HasSubstr("test.yaml:2:1: give either 'seed' (the model's seeder) or 'guess', not "
+                        "both"));
+  // The seed concerns the first stage.
+  const ProblemFile staged = parse(
+      "model: bryson_denham\nseed: true\ncontinuation:\n"
+      "  - {model: planar_obstacles_example}\n  - {}\n");
+  EXPECT_TRUE(staged.seed);
+  EXPECT_EQ(staged.stages[0].builtin, "planar_obstacles_example");
+}
+
+TEST(ProblemFileRoute, SweepsBuildTheMemberAsked) {
+  const std::string text =
+      "model: brachistochrone\n"
+      "sweep: {argument: xf, values: [0.5, 1, pi/2]}\n";
+  const ProblemFile f = parse(text);
+  ASSERT_TRUE(f.sweep);
+  EXPECT_EQ(f.sweep->argument, "xf");
+  EXPECT_EQ(f.sweep->values, (std::vector<double>{0.5, 1.0, dcol::models::kPi / 2}));
+  EXPECT_TRUE(f.sweep->neighbour_warm_start);
+  EXPECT_EQ(f.sweep->stages, (std::vector<std::string>{"test"}));
+  EXPECT_EQ(f.sweep_member, 0);
+  EXPECT_EQ(f.problem.phase(0).final_state_lower()[0], 0.5);
+  dcol::io::ParseOptions third;
+  third.sweep_member = 2;
+  const ProblemFile g = dcol::io::parse_problem_file(text, "test.yaml", third);
+  EXPECT_DOUBLE_EQ(g.problem.phase(0).final_state_lower()[0], dcol::models::kPi / 2);
+  third.sweep_member = 3;
+  EXPECT_THROW(dcol::io::parse_problem_file(text, "test.yaml", third), dcol::InputError);
+  EXPECT_FALSE(parse("model: brachistochrone\nsweep: {argument: g, values: [1], warm_start: "
+                     "none}\n")
+                   .sweep->neighbour_warm_start);
+  // A constant of a model of expressions, in every stage; the sweep overrides a stage's value.
+  dcol::io::ParseOptions second;
+  second.sweep_member = 1;
+  const ProblemFile c = dcol::io::parse_problem_file(
+      kBrysonDenham +
+          "continuation:\n  - {name: a, constants: {l: 0.3}}\n  - {name: b}\n"
+          "sweep: {argument: l, values: [0.1, 0.125]}\n",
+      "test.yaml", second);
+  EXPECT_EQ(c.sweep->stages, (std::vector<std::string>{"a", "b"}));
+  EXPECT_DOUBLE_EQ(c.stages[0].problem.phase(0).state_upper()[0], 0.125);
+  EXPECT_DOUBLE_EQ(c.stages[1].problem.phase(0).state_upper()[0], 0.125);
+  // A model argument in the stages whose model has it.
+  const ProblemFile s = parse(
+      "model: {builtin: brachistochrone}\n"
+      "continuation:\n  - {name: other, model: double_integrator_min_time}\n  - {name: mine}\n"
+      "sweep: {argument: xf, values: [3]}\n");
+  EXPECT_EQ(s.sweep->stages, (std::vector<std::string>{"mine"}));
+  EXPECT_EQ(s.problem.phase(0).final_state_lower()[0], 3.0);
+}
+
+TEST(ProblemFileRoute, SweepErrorsArePositioned) {
+  const std::string m = "model: brachistochrone\n";
+  EXPECT_EQ(first_line(error_of(m + "sweep: {argument: xff, values: [1]}\n")),
+            "test.yaml:2:19: the sweep argument 'xff' is not a numeric argument of model "
+            "'brachistochrone' (did you mean 'xf'?); the candidates are: g, xf");
+  EXPECT_THAT(first_line(error_of(kBrysonDenham + "sweep: {argument: m, values: [1]}\n")),
+              HasSubstr("test.yaml:17:19: the sweep argument 'm' is not a constant of the file "
+                        "(did you mean 'l'?); the candidates are: l, twice"));
+  EXPECT_THAT(first_line(error_of(m + "sweep: {argument: xf, values: [1, a]}\n")),
+              HasSubstr("test.yaml:2:35: expected a number or an expression of constants for "
+                        "value 2 of 'sweep': unknown name 'a'"));
+  EXPECT_THAT(first_line(error_of(m + "sweep: {argument: xf, values: [1, [2]]}\n")),
+              HasSubstr("test.yaml:2:35: expected a number for value 2 of 'sweep', got a list"));
+  EXPECT_THAT(first_line(error_of(m + "sweep: {argument: xf, values: []}\n")),
+              HasSubstr("test.yaml:2:31: 'values' of 'sweep' needs at least one value"));
+  EXPECT_THAT(first_line(error_of(m + "sweep: {argument: xf, values: 1}\n")),
+              HasSubstr("expected a list for 'values' of 'sweep', got '1'"));
+  EXPECT_THAT(first_line(error_of(m + "sweep: {argument: xf}\n")),
+              HasSubstr("test.yaml:2:8: missing required key 'values' in 'sweep'"));
+  EXPECT_THAT(first_line(error_of(m + "sweep: {argument: xf, values: [1], warm_start: "
+                                      "neighbor}\n")),
+              HasSubstr("'warm_start' of 'sweep' must be neighbour or none, got 'neighbor' (did "
+                        "you mean 'neighbour'?)"));
+  EXPECT_THAT(first_line(error_of(m + "sweep: {argumnt: xf, values: [1]}\n")),
+              HasSubstr("unknown key 'argumnt' in 'sweep' (did you mean 'argument'?)"));
+  // A value that a member's model rejects names the member, at the value.
+  EXPECT_THAT(first_line(error_of(m + "sweep: {argument: xf, values: [1, -1]}\n")),
+              HasSubstr("test.yaml:2:35: sweep member 2 (xf = -1): built-in model "
+                        "'brachistochrone': brachistochrone needs xf > 0"));
+  EXPECT_THAT(first_line(error_of("model: shuttle_min_energy\nsweep: {argument: parameters, "
+                                  "values: [1]}\n")),
+              HasSubstr("test.yaml:2:19: the sweep argument 'parameters' is a path argument of "
+                        "model 'shuttle_min_energy'; a sweep varies a number"));
+}
+
+TEST(ProblemFileRoute, TheShuttleFilesParse) {
+  const std::string dir = kData + "/problems/shuttle/";
+  const ProblemFile energy = dcol::io::load_problem_file(dir + "min_energy.yaml");
+  EXPECT_EQ(energy.builtin, "shuttle_min_energy");
+  EXPECT_EQ(energy.stages[0].arguments.number("q3_initial"), 1.9);
+  EXPECT_EQ(energy.stages[0].arguments.number("final_time"), 100.0);
+  EXPECT_EQ(energy.stages[0].arguments.number("wall"), 1.0);
+  EXPECT_EQ(energy.solve.grids[0].mesh.intervals(), 23);
+  EXPECT_EQ(energy.solve.grids[0].scheme, dcol::transcription::Scheme::kHermiteSimpsonSeparated);
+  EXPECT_TRUE(energy.problem.phase(0).final_time().fixed());
+
+  const ProblemFile table = dcol::io::load_problem_file(dir + "table1.yaml");
+  ASSERT_TRUE(table.sweep);
+  EXPECT_EQ(table.sweep->argument, "q3_initial");
+  EXPECT_EQ(table.sweep->values, (std::vector<double>{2.205, 2.204, 2.202, 2.150, 2.100, 2.050,
+                                                      2.000, 1.950, 1.930, 1.925, 1.900}));
+  EXPECT_TRUE(table.sweep->neighbour_warm_start);
+  EXPECT_EQ(table.stages[0].arguments.number("q3_initial"), 2.205);
+  EXPECT_EQ(table.stages[0].arguments.number("wall"), 1.0);
+
+  const ProblemFile time = dcol::io::load_problem_file(dir + "min_time.yaml");
+  ASSERT_EQ(time.stages.size(), 2u);
+  EXPECT_EQ(time.stages[0].name, "energy");
+  EXPECT_EQ(time.stages[0].builtin, "shuttle_min_energy");
+  EXPECT_EQ(time.stages[0].arguments.number("final_time"), 100.0);
+  EXPECT_FALSE(time.stages[0].refinement);
+  EXPECT_EQ(time.stages[1].name, "time");
+  EXPECT_EQ(time.stages[1].builtin, "shuttle_min_time");
+  EXPECT_FALSE(time.stages[1].warm_start_multipliers);
+  ASSERT_TRUE(time.stages[1].refinement);
+  EXPECT_EQ(time.stages[1].refinement->tolerance, 1e-4);
+  EXPECT_EQ(time.stages[1].refinement->max_rounds, 3);
+  for (const auto& stage : time.stages) {
+    EXPECT_EQ(stage.arguments.number("q3_initial"), 1.9);
+    EXPECT_EQ(stage.arguments.number("wall"), 1.0);
+    EXPECT_EQ(stage.solve.grids[0].mesh.intervals(), 23);
+  }
+  EXPECT_FALSE(time.problem.phase(0).final_time().fixed());
+
+  const ProblemFile seeded = dcol::io::load_problem_file(dir + "min_time_seeded.yaml");
+  EXPECT_TRUE(seeded.seed);
+  EXPECT_EQ(seeded.builtin, "shuttle_min_time");
+  EXPECT_EQ(seeded.stages[0].arguments.number("wall"), 1.0);
+  EXPECT_TRUE(seeded.refinement);
 }
 
 // ---- Non-finite values ----------------------------------------------------------------------

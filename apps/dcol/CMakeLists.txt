@@ -4,6 +4,9 @@ add_library(dcol_cli_core STATIC
   cli.cpp
   common.cpp
   solve_command.cpp
+  sweep_command.cpp
+  seed_command.cpp
+  route.cpp
   check_command.cpp
   plot_command.cpp
   simulate_command.cpp
@@ -13,6 +16,8 @@ add_library(dcol_cli_core STATIC
 )
 target_include_directories(dcol_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dcol_cli_core PUBLIC dcol PRIVATE dcol_warnings Boost::headers)
+# The sweep summary reads the members' result.json files.
+target_link_libraries(dcol_cli_core PRIVATE yaml-cpp)
 
 add_executable(dcol_cli main.cpp)
 set_target_properties(dcol_cli PROPERTIES OUTPUT_NAME dcol)

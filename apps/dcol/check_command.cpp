@@ -6,6 +6,7 @@
 #include "dcol/solve.hpp"
 #include "dcol/transcription/transcription.hpp"
 #include "derivative_check.hpp"
+#include "route.hpp"
 
 namespace dcol::cli {
 
@@ -42,27 +43,13 @@ std::string describe_entry(const transcription::Transcription& nlp, const Deriva
   return "";
 }
 
-}  // namespace
-
-int check_command(const CheckArgs& args, std::ostream& out, std::ostream& err) {
-  io::ProblemFile file = io::load_problem_file(args.file);
-  apply_overrides(args.overrides, file);
-  const ocp::Problem& problem = file.problem;
-  if (!args.verbosity.quiet) {
-    out << args.file << ": valid problem file '" << file.name << "' ("
-        << (file.builtin.empty() ? "expressions" : "built-in model " + file.builtin) << ")\n";
-    if (args.verbosity.verbose) {
-      for (int i = 0; i < problem.num_phases(); ++i) {
-        const auto& g = file.solve.grids[i];
-        out << "  phase '" << problem.phase(i).name() << "': " << problem.phase(i).num_states()
-            << " states, " << problem.phase(i).num_controls() << " controls, "
-            << transcription::to_string(g.scheme) << " on " << g.mesh.intervals() << " intervals\n";
-      }
-    }
-  }
+// Checks one stage's NLP at its initial point; prints the size and the worst entries.
+bool check_stage(const io::ProblemFile& file, const io::StageFile& stage,
+                 const ocp::Problem& problem, const solution::Solution* start,
+                 const CheckArgs& args, std::ostream& out, std::ostream& err, bool& evaluated) {
   std::unique_ptr<transcription::Transcription> nlp;
   try {
-    nlp = std::make_unique<transcription::Transcription>(problem, grids_for(problem, file.solve));
+    nlp = std::make_unique<transcription::Transcription>(problem, grids_for(problem, stage.solve));
   } catch (const InputError& e) {
     throw InputError(file.path + ": " + e.what());
   }
@@ -79,17 +66,18 @@ int check_command(const CheckArgs& args, std::ostream& out, std::ostream& err) {
   }
   VectorXd x;
   try {
-    x = file.start ? interpolate_start(*nlp, *file.start) : nlp->initial_point();
+    x = start ? interpolate_start(*nlp, *start) : nlp->initial_point();
   } catch (const InputError& e) {
     throw InputError(file.path + ": " + e.what());
   }
   const DerivativeReport report = check_derivatives(*nlp, x, args.worst);
+  evaluated = report.evaluated;
   if (!report.evaluated) {
     err << file.path << ": the NLP cannot be evaluated at the initial guess: " << report.failure
         << "\n";
-    const auto why = io::explain_non_finite(file.expressions, report.failure);
+    const auto why = io::explain_non_finite(stage.expressions, report.failure);
     if (why) err << "  " << *why << "\n";
-    return kNotSolved;
+    return false;
   }
   bool ok = true;
   if (!args.verbosity.quiet) {
@@ -113,6 +101,56 @@ int check_command(const CheckArgs& args, std::ostream& out, std::ostream& err) {
           << format_number(e.analytic, 10) << ", difference " << format_number(e.difference, 10)
           << (e.in_pattern ? "" : " (outside the pattern)") << "\n";
     }
+  }
+  return ok;
+}
+
+}  // namespace
+
+int check_command(const CheckArgs& args, std::ostream& out, std::ostream& err) {
+  io::ProblemFile file = io::load_problem_file(args.file);
+  apply_overrides(args.overrides, file);
+  if (!args.verbosity.quiet) {
+    out << args.file << ": valid problem file '" << file.name << "' ("
+        << (file.builtin.empty() ? "expressions" : "built-in model " + file.builtin) << ")";
+    if (file.continuation) out << ", " << file.stages.size() << " continuation stages";
+    if (file.sweep) {
+      out << ", a sweep of " << file.sweep->values.size() << " members over "
+          << file.sweep->argument << " (checking the first)";
+    }
+    out << "\n";
+  }
+  bool ok = true;
+  for (std::size_t i = 0; i < file.stages.size(); ++i) {
+    const io::StageFile& stage = file.stages[i];
+    ocp::Problem problem = stage.problem;
+    const bool seeded = i == 0 && file.seed && !file.start;
+    if (seeded) {
+      try {
+        apply_seed(problem, seed_guesses(stage));
+      } catch (const InputError& e) {
+        throw InputError(file.key_locations.at("seed").str() + ": " + e.what());
+      }
+    }
+    if (!args.verbosity.quiet && file.continuation) {
+      out << "stage '" << stage.name << "' ("
+          << (stage.builtin.empty() ? "expressions" : "built-in model " + stage.builtin)
+          << (seeded ? ", at the seed" : "") << "):\n";
+    } else if (!args.verbosity.quiet && seeded) {
+      out << "at the seed of model " << stage.builtin << ":\n";
+    }
+    if (!args.verbosity.quiet && args.verbosity.verbose) {
+      for (int p = 0; p < problem.num_phases(); ++p) {
+        const auto& g = stage.solve.grids[p];
+        out << "  phase '" << problem.phase(p).name() << "': " << problem.phase(p).num_states()
+            << " states, " << problem.phase(p).num_controls() << " controls, "
+            << transcription::to_string(g.scheme) << " on " << g.mesh.intervals() << " intervals\n";
+      }
+    }
+    bool evaluated = true;
+    const solution::Solution* start = i == 0 && file.start ? &*file.start : nullptr;
+    ok = check_stage(file, stage, problem, start, args, out, err, evaluated) && ok;
+    if (!evaluated) return kNotSolved;
   }
   out << (ok ? "check passed" : "check FAILED: derivatives disagree with finite differences")
       << "\n";

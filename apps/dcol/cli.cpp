@@ -27,9 +27,11 @@ const char* const kMainHelp =
     "usage: dcol COMMAND [OPTIONS] ARGUMENT\n"
     "\n"
     "commands:\n"
-    "  solve FILE          solve the problem file and write a result folder\n"
+    "  solve FILE          solve the problem file (its continuation stages, refinement, or\n"
+    "                      sweep) and write a result folder\n"
     "  check FILE          validate the problem file, print the NLP's size and check its\n"
     "                      derivatives at the initial guess against finite differences\n"
+    "  seed FILE           run the built-in model's seeder alone and write its trajectory\n"
     "  plot RESULT_DIR     make the PNG plots of a saved result (needs gnuplot)\n"
     "  simulate RESULT     integrate the dynamics under the result's controls and compare\n"
     "\n"
@@ -42,10 +44,20 @@ const char* const kSolveHelp =
     "\n"
     "Solves the problem file FILE and writes result.json, trajectory.csv and PNG plots into the\n"
     "output folder (the file's output.folder, else results/NAME in the working directory).\n"
-    "Progress, one line per Ipopt iteration, goes to stderr; the summary to stdout.\n"
+    "A file with `continuation` runs its stages in order, each from the one before; with\n"
+    "`refinement` the grid is refined until the error estimates meet the tolerance; with\n"
+    "`sweep` every member of the family is solved into OUTPUT/member_K_VALUE/ and a summary\n"
+    "table is printed and written (summary.csv, summary.json).\n"
+    "Progress (one line per Ipopt iteration, refinement round and stage) goes to stderr; the\n"
+    "summary to stdout.\n"
     "\n"
     "options:\n"
     "  -o, --output DIR        write the results into DIR\n"
+    "  -j, --jobs N            a sweep's members in N processes, each a contiguous chunk of the\n"
+    "                          values (neighbour warm starts within a chunk; each chunk's first\n"
+    "                          member starts cold); logs in OUTPUT/chunk_C.log\n"
+    "  --members FIRST:LAST    only these members of a sweep (1-based, as one chunk); no\n"
+    "                          summary files unless that is every member\n"
     "  --scheme NAME           trapezoidal, hermite-simpson or hermite-simpson-compressed, for\n"
     "                          every phase\n"
     "  --intervals N           a uniform grid of N intervals for every phase\n"
@@ -57,7 +69,24 @@ const char* const kSolveHelp =
     "  -v, --verbose           also describe the problem and the options before solving\n"
     "  -h, --help              this text\n"
     "\n"
-    "exit codes: 0 solved, 1 not converged, infeasible or evaluation error, 2 bad input or usage\n";
+    "exit codes: 0 solved (every stage; for a sweep every member), 1 not converged, infeasible\n"
+    "or evaluation error, 2 bad input or usage\n";
+
+const char* const kSeedHelp =
+    "usage: dcol seed FILE [OPTIONS]\n"
+    "\n"
+    "Runs the seeder of the file's built-in model (of its first continuation stage) alone and\n"
+    "writes the seed: trajectory.csv (phase, t, states, controls at the seed's own times),\n"
+    "result.json (the motion time; `dcol plot` reads it) and the plots, into the output folder\n"
+    "(the file's output folder with /seed appended). No solve.\n"
+    "\n"
+    "options:\n"
+    "  -o, --output DIR        write the seed into DIR\n"
+    "  --no-plots              write the data but no plots\n"
+    "  -q, --quiet             no notes on stderr\n"
+    "  -h, --help              this text\n"
+    "\n"
+    "exit codes: 0 seed written, 2 bad input, or a model without a seeder\n";
 
 const char* const kCheckHelp =
     "usage: dcol check FILE [OPTIONS]\n"
@@ -67,7 +96,8 @@ const char* const kCheckHelp =
     "derivatives at the initial guess with central finite differences: the objective's gradient,\n"
     "the constraint Jacobian and the Hessian of the Lagrangian at fixed multipliers. The worst\n"
     "entries are listed with the constraint and variable they belong to. An entry's error is\n"
-    "|exact - difference| / max(1, |exact|, |difference|).\n"
+    "|exact - difference| / max(1, |exact|, |difference|). Every continuation stage is checked\n"
+    "(each at its own guess; the first at the file's guess or seed); a sweep's first member.\n"
     "\n"
     "options:\n"
     "  --scheme NAME           check with this scheme for every phase\n"
@@ -243,18 +273,41 @@ bool override_option(const std::string& a, Arguments& args, Overrides& o) {
   return true;
 }
 
+// FIRST:LAST, 1 <= FIRST <= LAST.
+void member_range(const std::string& v, SolveArgs& s) {
+  const std::size_t colon = v.find(':');
+  auto number = [&](const std::string& t) {
+    errno = 0;
+    char* end = nullptr;
+    const long n = std::strtol(t.c_str(), &end, 10);
+    if (t.empty() || end != t.c_str() + t.size() || errno != 0 || n < 1 || n > 100000000) return 0L;
+    return n;
+  };
+  const long first = colon == std::string::npos ? 0 : number(v.substr(0, colon));
+  const long last = colon == std::string::npos ? 0 : number(v.substr(colon + 1));
+  if (first < 1 || last < first) {
+    throw UsageError("--members needs FIRST:LAST with 1 <= FIRST <= LAST, got '" + v + "'");
+  }
+  s.first_member = static_cast<int>(first);
+  s.last_member = static_cast<int>(last);
+}
+
 int parse_solve(Arguments& args, std::ostream& out, std::ostream& err) {
   SolveArgs s;
   bool help = false;
   const std::vector<std::string> known = {
-      "--output", "--scheme",   "--intervals", "--tolerance", "--max-iterations",
-      "--ipopt",  "--no-plots", "--quiet",     "--verbose",   "--help"};
+      "--output",   "--scheme", "--intervals", "--tolerance", "--max-iterations", "--ipopt",
+      "--no-plots", "--jobs",   "--members",   "--quiet",     "--verbose",        "--help"};
   while (!args.done()) {
     const std::string a = args.next();
     if (common_option(a, args, s.verbosity, help) || override_option(a, args, s.overrides)) {
       continue;
     }
-    if (a == "-o" || a == "--output") {
+    if (a == "-j" || a == "--jobs") {
+      s.jobs = args.integer(1, 1024);
+    } else if (a == "--members") {
+      member_range(args.value(), s);
+    } else if (a == "-o" || a == "--output") {
       s.output = args.value();
     } else if (a == "--no-plots") {
       args.no_value();
@@ -299,6 +352,33 @@ int parse_check(Arguments& args, std::ostream& out, std::ostream& err) {
   }
   if (c.file.empty()) throw UsageError("no problem file given");
   return check_command(c, out, err);
+}
+
+int parse_seed(Arguments& args, std::ostream& out, std::ostream& err) {
+  SeedArgs s;
+  bool help = false;
+  const std::vector<std::string> known = {"--output", "--no-plots", "--quiet", "--verbose",
+                                          "--help"};
+  while (!args.done()) {
+    const std::string a = args.next();
+    if (common_option(a, args, s.verbosity, help)) continue;
+    if (a == "-o" || a == "--output") {
+      s.output = args.value();
+    } else if (a == "--no-plots") {
+      args.no_value();
+      s.no_plots = true;
+    } else if (a.size() > 1 && a[0] == '-') {
+      unknown_option(a, known);
+    } else {
+      positional(s.file, a, "the problem file");
+    }
+  }
+  if (help) {
+    out << kSeedHelp;
+    return kSolved;
+  }
+  if (s.file.empty()) throw UsageError("no problem file given");
+  return seed_command(s, out, err);
 }
 
 int parse_plot(Arguments& args, std::ostream& out, std::ostream& err) {
@@ -373,10 +453,8 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   }
   using Parser = std::function<int(Arguments&, std::ostream&, std::ostream&)>;
   const std::map<std::string, Parser> commands = {
-      {"solve", parse_solve},
-      {"check", parse_check},
-      {"plot", parse_plot},
-      {"simulate", parse_simulate},
+      {"solve", parse_solve}, {"check", parse_check},       {"seed", parse_seed},
+      {"plot", parse_plot},   {"simulate", parse_simulate},
   };
   const auto it = commands.find(command);
   if (it == commands.end()) {
@@ -385,7 +463,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     const std::string near = nearest_option(command, names);
     err << "dcol: unknown command '" << command << "'"
         << (near.empty() ? "" : " (did you mean '" + near + "'?)")
-        << "; the commands are check, plot, simulate, solve. See `dcol --help`.\n";
+        << "; the commands are check, plot, seed, simulate, solve. See `dcol --help`.\n";
     return kBadInput;
   }
   try {

@@ -10,6 +10,8 @@
 
 #include "cli.hpp"
 #include "dcol/io/problem_file.hpp"
+#include "output.hpp"
+#include "route.hpp"
 
 namespace dcol::cli {
 
@@ -37,6 +39,17 @@ struct SolveArgs {
   std::string file;
   std::string output;  // empty: the file's output folder
   Overrides overrides;
+  bool no_plots = false;
+  Verbosity verbosity;
+  int jobs = 1;  // a sweep's members in this many processes
+  // A sweep's members first..last (1-based, inclusive) only, as one chunk; 0: every member.
+  int first_member = 0;
+  int last_member = 0;
+};
+
+struct SeedArgs {
+  std::string file;
+  std::string output;  // empty: the file's output folder with /seed appended
   bool no_plots = false;
   Verbosity verbosity;
 };
@@ -68,11 +81,35 @@ int solve_command(const SolveArgs& args, std::ostream& out, std::ostream& err);
 int check_command(const CheckArgs& args, std::ostream& out, std::ostream& err);
 int plot_command(const PlotArgs& args, std::ostream& out, std::ostream& err);
 int simulate_command(const SimulateArgs& args, std::ostream& out, std::ostream& err);
+int seed_command(const SeedArgs& args, std::ostream& out, std::ostream& err);
+// `dcol solve` of a file with `sweep` (solve_command hands it over after parsing).
+int sweep_command(const SolveArgs& args, const io::ProblemFile& file, std::ostream& out,
+                  std::ostream& err);
 
-// Applies the overrides to a parsed file; throws UsageError for values no problem accepts.
+// A route solved and its result folder written.
+struct RouteRun {
+  RouteOutcome route;
+  int code = kNotSolved;
+  bool written = false;  // false after an evaluation error that left no solution to write
+  OutputReport report;
+  std::string diagnosis;  // the explanation of an evaluation error, or empty
+};
+// Runs the file's route from `start` (or the file's own start) and writes the result folder that
+// `request` describes; throws InputError (located in the file) for options the solver rejects.
+RouteRun solve_and_write(const io::ProblemFile& file, const solution::Solution* start,
+                         const Progress& progress, OutputRequest request);
+
+// Applies the overrides to a parsed file (every stage of its route); throws UsageError for values
+// no problem accepts.
 void apply_overrides(const Overrides& overrides, io::ProblemFile& file);
 // "result.json" inside a folder, or the path itself when it names a file.
 std::string result_json_path(const std::string& result);
 std::string format_number(double v, int digits = 10);
+// An InputError's message from a solve, with the file position of the Ipopt option it concerns
+// when the message names one from the file.
+std::string locate_solver_error(const io::ProblemFile& file, const std::string& message);
+// The path of the dcol executable for child processes: set_executable_path(), else
+// $DCOL_EXECUTABLE, else empty.
+std::string executable_path();
 
 }  // namespace dcol::cli

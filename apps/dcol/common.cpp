@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 
 #include "commands.hpp"
 #include "dcol/core/error.hpp"
@@ -29,8 +30,8 @@ std::variant<int, double, std::string> ipopt_value(const std::string& s) {
 }  // namespace
 
 void apply_overrides(const Overrides& o, io::ProblemFile& file) {
+  std::optional<transcription::Scheme> scheme;
   if (o.scheme) {
-    transcription::Scheme scheme;
     try {
       scheme = transcription::parse_scheme(*o.scheme);
     } catch (const InputError&) {
@@ -38,17 +39,52 @@ void apply_overrides(const Overrides& o, io::ProblemFile& file) {
                        "'; the schemes are trapezoidal, hermite-simpson, "
                        "hermite-simpson-compressed");
     }
-    for (auto& g : file.solve.grids) g.scheme = scheme;
   }
-  if (o.intervals) {
-    for (auto& g : file.solve.grids) g.mesh = transcription::Mesh::uniform(*o.intervals);
+  auto apply = [&](SolveOptions& solve) {
+    for (auto& g : solve.grids) {
+      if (scheme) g.scheme = *scheme;
+      if (o.intervals) g.mesh = transcription::Mesh::uniform(*o.intervals);
+    }
+    if (o.tolerance) solve.solver.tolerance = *o.tolerance;
+    if (o.max_iterations) solve.solver.max_iterations = *o.max_iterations;
+    for (const auto& [name, value] : o.ipopt) solve.solver.ipopt[name] = ipopt_value(value);
+  };
+  apply(file.solve);
+  for (io::StageFile& stage : file.stages) apply(stage.solve);
+  for (const auto& entry : o.ipopt) file.key_locations.erase("solver.ipopt." + entry.first);
+}
+
+std::string locate_solver_error(const io::ProblemFile& file, const std::string& message) {
+  for (const auto& [key, where] : file.key_locations) {
+    const std::string prefix = "solver.ipopt.";
+    if (key.rfind(prefix, 0) != 0) continue;
+    if (message.find("option '" + key.substr(prefix.size()) + "'") != std::string::npos) {
+      return where.str() + ": " + message;
+    }
   }
-  if (o.tolerance) file.solve.solver.tolerance = *o.tolerance;
-  if (o.max_iterations) file.solve.solver.max_iterations = *o.max_iterations;
-  for (const auto& [name, value] : o.ipopt) {
-    file.solve.solver.ipopt[name] = ipopt_value(value);
-    file.key_locations.erase("solver.ipopt." + name);
+  if (message.find("Ipopt rejected option") != std::string::npos) {
+    return "--ipopt: " + message;
   }
+  return file.path + ": " + message;
+}
+
+namespace {
+
+std::string& executable_slot() {
+  static std::string path;
+  return path;
+}
+
+}  // namespace
+
+void set_executable_path(std::string path) {
+  executable_slot() = std::move(path);
+}
+
+std::string executable_path() {
+  if (!executable_slot().empty()) return executable_slot();
+  const char* env = std::getenv("DCOL_EXECUTABLE");
+  return env != nullptr ? std::string(env) : std::string();
 }
 
 std::string result_json_path(const std::string& result) {

@@ -3,12 +3,15 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <utility>
 
 #include "commands.hpp"
 #include "dcol/core/error.hpp"
 #include "dcol/core/version.hpp"
 #include "dcol/io/result_file.hpp"
 #include "dcol/io/trajectory_table.hpp"
+#include "dcol/refine/error_estimates.hpp"
 #include "plot.hpp"
 
 namespace dcol::cli {
@@ -19,6 +22,171 @@ namespace fs = std::filesystem;
 
 // Rows per phase of trajectory.csv; more samples per interval are reduced to stay below.
 constexpr long kMaxRowsPerPhase = 1000000;
+
+// The adjoint estimates lambda_<state> of the phases that have them.
+io::TrajectoryTable::Group costate_group(const solution::Solution& solution) {
+  io::TrajectoryTable::Group g;
+  g.name = "costates";
+  for (const auto& p : solution.phases) {
+    std::vector<std::string> names;
+    if (p.costates.size() > 0) {
+      for (const std::string& s : p.state_names) names.push_back("lambda_" + s);
+    }
+    g.columns.push_back(std::move(names));
+  }
+  g.sample = [&solution](int phase, double t, double* out) {
+    const VectorXd l = solution.phases[phase].costate(t);
+    std::copy(l.data(), l.data() + l.size(), out);
+  };
+  return g;
+}
+
+io::TrajectoryTable::Group hamiltonian_group(const solution::Solution& solution) {
+  io::TrajectoryTable::Group g;
+  g.name = "hamiltonian";
+  for (const auto& p : solution.phases) {
+    g.columns.push_back(p.hamiltonian.size() > 0 ? std::vector<std::string>{"hamiltonian"}
+                                                 : std::vector<std::string>{});
+  }
+  g.sample = [&solution](int phase, double t, double* out) {
+    out[0] = solution.phases[phase].hamiltonian_at(t);
+  };
+  return g;
+}
+
+// Adds a group when some phase has columns for it; a group whose names clash with another's
+// (a state named like a costate column) is left out with a note.
+void add_optional_group(io::TrajectoryTable& table, io::TrajectoryTable::Group group,
+                        OutputReport& report) {
+  if (table.columns(group).empty()) return;
+  const std::string name = group.name;
+  try {
+    table.add_group(std::move(group));
+  } catch (const Error& e) {
+    report.notes.push_back("trajectory.csv: no " + name + " columns: " + e.what());
+  }
+}
+
+void write_round(io::JsonWriter& w, const refine::RefinementRound& r) {
+  w.begin_object();
+  w.field("round", r.round);
+  w.field("intervals", r.intervals);
+  w.field("scheme", transcription::to_string(r.scheme));
+  w.field("max_error", r.max_error);
+  w.field("max_violation", r.max_violation);
+  w.field("max_optimality", r.max_optimality);
+  w.field("iterations", r.iterations);
+  w.field("seconds", r.seconds);
+  w.field("status", nlp::to_string(r.status));
+  w.end_object();
+}
+
+void write_refinement(io::JsonWriter& w, const StageResult& stage) {
+  w.begin_object();
+  w.key("rounds").begin_array();
+  for (const auto& r : stage.refinement) write_round(w, r);
+  w.end_array();
+  w.field("stop_reason", stage.refinement_stop);
+  w.field("converged", stage.refinement_stop == "tolerance met");
+  w.end_object();
+}
+
+int total_intervals(const solution::Solution& s) {
+  int n = 0;
+  for (const auto& p : s.phases) n += p.intervals();
+  return n;
+}
+
+const std::string& phase_name(const solution::Solution& s, int phase) {
+  static const std::string none;
+  return phase >= 0 && phase < static_cast<int>(s.phases.size()) ? s.phases[phase].name : none;
+}
+
+void write_simulation(io::JsonWriter& w, const solution::Solution& s) {
+  const solution::SimulationCheck& c = s.simulation;
+  w.begin_object();
+  w.field("done", c.done);
+  if (c.done) {
+    w.field("integrated", c.integrated);
+    w.field("max_deviation", c.max_deviation);
+    w.field("max_relative_deviation", c.max_relative);
+    w.field("final_deviation", c.final_deviation);
+    w.field("phase", phase_name(s, c.phase));
+    w.field("state", c.state);
+    w.field("time", c.time);
+    if (!c.message.empty()) w.field("message", c.message);
+  }
+  w.end_object();
+}
+
+void write_margins(io::JsonWriter& w, const solution::Solution& s) {
+  w.begin_object();
+  w.field("checked", !s.margins.empty());
+  double smallest = std::numeric_limits<double>::infinity();
+  int violated = 0;
+  for (const auto& m : s.margins) {
+    smallest = std::min(smallest, m.min_margin);
+    if (m.min_margin < 0.0) ++violated;
+  }
+  if (!s.margins.empty()) w.field("smallest_margin", smallest);
+  w.field("violated", violated);
+  w.key("constraints").begin_array();
+  for (const auto& m : s.margins) {
+    w.begin_object();
+    w.field("name", m.name);
+    w.field("phase", phase_name(s, m.phase));
+    w.field("min_margin", m.min_margin);
+    w.field("time", m.time);
+    w.field("min_margin_nodes", m.min_margin_nodes);
+    w.end_object();
+  }
+  w.end_array();
+  w.end_object();
+}
+
+// The largest local error estimates of each phase and the intervals where they occur.
+void write_estimates(io::JsonWriter& w, const solution::Solution& s,
+                     const std::vector<refine::PhaseEstimates>& estimates) {
+  w.begin_array();
+  for (std::size_t ph = 0; ph < estimates.size() && ph < s.phases.size(); ++ph) {
+    const auto& intervals = estimates[ph].intervals;
+    auto largest = [&](double refine::IntervalEstimate::*field) {
+      int at = -1;
+      double v = 0.0;
+      for (std::size_t k = 0; k < intervals.size(); ++k) {
+        if (at < 0 || intervals[k].*field > v) {
+          v = intervals[k].*field;
+          at = static_cast<int>(k);
+        }
+      }
+      return std::make_pair(v, v > 0.0 ? at : -1);
+    };
+    const auto rel = largest(&refine::IntervalEstimate::relative);
+    const auto def = largest(&refine::IntervalEstimate::defect);
+    const auto vio = largest(&refine::IntervalEstimate::violation);
+    const auto& mesh = s.phases[ph].mesh;
+    auto where = [&](const char* key, int k) {
+      w.key(key).begin_array();
+      if (k >= 0) {
+        w.value(s.phases[ph].time_of(mesh.node(k)));
+        w.value(s.phases[ph].time_of(mesh.node(k + 1)));
+      }
+      w.end_array();
+    };
+    w.begin_object();
+    w.field("phase", s.phases[ph].name);
+    w.field("intervals", static_cast<int>(intervals.size()));
+    w.field("max_relative_error", rel.first);
+    where("max_relative_error_at", rel.second);
+    w.field("max_defect", def.first);
+    where("max_defect_at", def.second);
+    w.field("max_violation", vio.first);
+    where("max_violation_at", vio.second);
+    w.field("optimality_bound", estimates[ph].optimality_bound());
+    w.end_object();
+  }
+  w.end_array();
+}
 
 }  // namespace
 
@@ -48,10 +216,22 @@ OutputReport write_outputs(const io::ProblemFile& file, const solution::Solution
                              std::to_string(kMaxRowsPerPhase) + " rows per phase)");
     }
   }
+  // The problem and options of the stage whose solution this is.
+  const RouteOutcome* route = request.route;
+  const io::StageFile* stage =
+      route != nullptr && route->last_stage() >= 0 ? &file.stages[route->last_stage()] : nullptr;
+  const ocp::Problem& problem = stage != nullptr ? stage->problem : file.problem;
+  const std::string& builtin = stage != nullptr ? stage->builtin : file.builtin;
+  const nlp::SolverOptions& solver = route != nullptr && route->last_stage() >= 0
+                                         ? route->solver_options[route->last_stage()]
+                                         : file.solve.solver;
+
   io::TrajectoryTable table(solution, samples);
   table.add_group(io::state_group(solution));
   table.add_group(io::control_group(solution));
-  table.add_group(io::path_group(solution, file.problem));
+  table.add_group(io::path_group(solution, problem));
+  add_optional_group(table, costate_group(solution), report);
+  add_optional_group(table, hamiltonian_group(solution), report);
   const std::string csv = (folder / "trajectory.csv").string();
   {
     std::ofstream out(csv, std::ios::binary);
@@ -73,7 +253,7 @@ OutputReport write_outputs(const io::ProblemFile& file, const solution::Solution
     w.field("file", input);
     w.field("name", file.name);
     if (!file.description.empty()) w.field("description", file.description);
-    w.field("model", file.builtin.empty() ? std::string("expressions") : file.builtin);
+    w.field("model", builtin.empty() ? std::string("expressions") : builtin);
     w.field("hash_algorithm", io::kHashAlgorithm);
     w.field("hash", file.hash);
     if (!file.start_path.empty()) w.field("guess_from", file.start_path);
@@ -86,7 +266,7 @@ OutputReport write_outputs(const io::ProblemFile& file, const solution::Solution
     w.end_array();
   });
   result.add_section("solver", [&](io::JsonWriter& w) {
-    const nlp::SolverOptions& s = file.solve.solver;
+    const nlp::SolverOptions& s = solver;
     w.begin_object();
     w.field("tolerance", s.tolerance);
     w.field("constraint_tolerance", s.constraint_tolerance);
@@ -108,6 +288,92 @@ OutputReport write_outputs(const io::ProblemFile& file, const solution::Solution
     table.write_columns(w);
     w.end_object();
   });
+  if (route != nullptr && route->seeded) {
+    result.add_section("seed", [&](io::JsonWriter& w) {
+      w.begin_object();
+      w.field("model", file.stages.front().builtin);
+      w.field("stage", file.stages.front().name);
+      w.end_object();
+    });
+  }
+  if (route != nullptr && file.continuation) {
+    result.add_section("continuation", [&](io::JsonWriter& w) {
+      w.begin_object();
+      w.field("succeeded", route->succeeded());
+      w.field("message", route->result.message);
+      w.field("start", route->start);
+      w.key("stages").begin_array();
+      for (std::size_t i = 0; i < file.stages.size(); ++i) {
+        const io::StageFile& sf = file.stages[i];
+        w.begin_object();
+        w.field("name", sf.name);
+        w.field("model", sf.builtin.empty() ? std::string("expressions") : sf.builtin);
+        w.field("warm_start_multipliers", sf.warm_start_multipliers);
+        if (i < route->result.stages.size()) {
+          const StageResult& r = route->result.stages[i];
+          w.field("status", nlp::to_string(r.solution.status));
+          w.field("succeeded", r.solution.succeeded());
+          w.field("objective", r.solution.objective);
+          w.field("iterations", stage_iterations(r));
+          w.field("seconds", r.seconds);
+          w.field("intervals", total_intervals(r.solution));
+          if (!r.refinement.empty()) {
+            w.field("refinement_rounds", static_cast<int>(r.refinement.size()));
+            w.key("refinement");
+            write_refinement(w, r);
+          }
+        } else {
+          w.field("status",
+                  static_cast<int>(i) == route->failed_stage ? "evaluation error" : "not run");
+          w.field("succeeded", false);
+        }
+        w.end_object();
+      }
+      w.end_array();
+      w.end_object();
+    });
+  }
+  if (route != nullptr && route->last_stage() >= 0 &&
+      !route->result.stages.back().refinement.empty()) {
+    result.add_section(
+        "refinement", [&](io::JsonWriter& w) { write_refinement(w, route->result.stages.back()); });
+  }
+  result.add_section("simulation", [&](io::JsonWriter& w) { write_simulation(w, solution); });
+  result.add_section("between_nodes", [&](io::JsonWriter& w) { write_margins(w, solution); });
+  std::vector<refine::PhaseEstimates> estimates;
+  std::string estimate_failure;
+  try {
+    estimates = refine::estimate_errors(problem, solution);
+  } catch (const Error& e) {
+    estimate_failure = e.what();
+  }
+  result.add_section("error_estimates", [&](io::JsonWriter& w) {
+    if (!estimate_failure.empty()) {
+      w.begin_object();
+      w.field("error", estimate_failure);
+      w.end_object();
+    } else {
+      write_estimates(w, solution, estimates);
+    }
+  });
+  if (request.member) {
+    const SweepMember& m = *request.member;
+    result.add_section("sweep", [&](io::JsonWriter& w) {
+      w.begin_object();
+      w.field("argument", m.argument);
+      w.field("value", m.value);
+      w.field("member", m.member);
+      w.field("members", m.members);
+      w.key("warm_start_from");
+      if (m.warm_start_from > 0) {
+        w.value(m.warm_start_from);
+      } else {
+        w.value(std::numeric_limits<double>::quiet_NaN());
+      }
+      w.field("iterations", m.iterations);
+      w.end_object();
+    });
+  }
   if (!request.diagnosis.empty()) {
     result.add_section("diagnosis", [&](io::JsonWriter& w) { w.value(request.diagnosis); });
   }
@@ -116,7 +382,9 @@ OutputReport write_outputs(const io::ProblemFile& file, const solution::Solution
   for (const auto& g : table.groups()) {
     const bool wanted = (g.name == "states" && file.output.plot_states) ||
                         (g.name == "controls" && file.output.plot_controls) ||
-                        (g.name == "path" && file.output.plot_path);
+                        (g.name == "path" && file.output.plot_path) ||
+                        (g.name == "costates" && file.output.plot_costates) ||
+                        (g.name == "hamiltonian" && file.output.plot_hamiltonian);
     if (wanted) groups.emplace_back(g.name, table.columns(g));
   }
   if (request.plots && !groups.empty()) {
@@ -142,6 +410,7 @@ OutputReport write_outputs(const io::ProblemFile& file, const solution::Solution
     w.field("setup_seconds", solution.setup_seconds);
     w.field("solve_seconds", solution.wall_seconds);
     w.field("evaluation_seconds", solution.evaluation_seconds);
+    if (route != nullptr) w.field("route_seconds", route->result.total_seconds());
     w.field("total_seconds", total);
     w.end_object();
   });

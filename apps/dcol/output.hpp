@@ -1,17 +1,30 @@
 // The result folder of `dcol solve`: result.json (io::ResultFile with the CLI's sections),
-// trajectory.csv (io::TrajectoryTable with the state, control and path groups) and the PNG plots.
-// To report more, add a section or a column group in write_outputs (output.cpp); readers
-// (`dcol plot`, read_result_summary) list the groups from the result itself.
+// trajectory.csv (io::TrajectoryTable with the state, control, path, costate and Hamiltonian
+// groups) and the PNG plots. To report more, add a section or a column group in write_outputs
+// (output.cpp); readers (`dcol plot`, read_result_summary) list the groups from the result
+// itself.
 #pragma once
 
 #include <chrono>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "dcol/io/problem_file.hpp"
 #include "dcol/solution/solution.hpp"
+#include "route.hpp"
 
 namespace dcol::cli {
+
+// A sweep member's place in its family, for the result's "sweep" section.
+struct SweepMember {
+  int member = 0;  // 1-based
+  int members = 0;
+  std::string argument;
+  double value = 0.0;
+  int warm_start_from = 0;  // the member whose first-stage solution started this one; 0: none
+  int iterations = 0;       // over the member's stages and refinement rounds
+};
 
 struct OutputRequest {
   std::string folder;
@@ -20,6 +33,10 @@ struct OutputRequest {
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
   std::string diagnosis;  // the explanation of an evaluation error, or empty
   int exit_code = 0;
+  // The stages run; the solution is the last one's. Null: a solve of file.problem with
+  // file.solve's options.
+  const RouteOutcome* route = nullptr;
+  std::optional<SweepMember> member;
 };
 
 struct OutputReport {

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <yaml-cpp/yaml.h>
+
 #include "commands.hpp"
 #include "dcol/core/error.hpp"
 #include "dcol/io/result_file.hpp"
@@ -44,7 +46,19 @@ int simulate_command(const SimulateArgs& args, std::ostream& out, std::ostream& 
     throw InputError(json + ": the result does not name the problem file it came from");
   }
   const solution::Solution s = solution::read_json(json);
-  const io::ProblemFile file = io::load_problem_file(summary.input_file);
+  // A sweep member's result comes from its member's problem.
+  io::ParseOptions options;
+  try {
+    const YAML::Node root = YAML::LoadFile(json);
+    const YAML::Node sweep = root["sweep"];
+    if (sweep && sweep.IsMap() && sweep["member"] && sweep["member"].IsScalar()) {
+      options.sweep_member = sweep["member"].as<int>() - 1;
+      options.check_sweep_members = false;
+    }
+  } catch (const YAML::Exception&) {
+    // read_result_summary has read the file; a malformed sweep section means no member.
+  }
+  const io::ProblemFile file = io::load_problem_file(summary.input_file, options);
   if (!summary.input_hash.empty() && summary.input_hash != file.hash && !args.verbosity.quiet) {
     err << "note: " << summary.input_file << " has changed since the result was written; "
         << "simulating the file as it is now\n";

@@ -1,4 +1,5 @@
-// dcol solve: parse, apply overrides, solve with progress on stderr, write the result folder.
+// dcol solve: parse, apply overrides, run the route (stages, refinement) with progress on stderr,
+// write the result folder; files with a sweep go to sweep_command.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -6,49 +7,24 @@
 
 #include "commands.hpp"
 #include "dcol/core/error.hpp"
-#include "dcol/core/version.hpp"
-#include "dcol/io/result_file.hpp"
-#include "dcol/io/trajectory_table.hpp"
-#include "dcol/solve.hpp"
 #include "output.hpp"
-#include "plot.hpp"
+#include "route.hpp"
 
 namespace dcol::cli {
 
 namespace {
 
-namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// An InputError from the solver, with the file position of the option it concerns when the
-// message names one from the file.
-std::string locate_solver_error(const io::ProblemFile& file, const std::string& message) {
-  for (const auto& [key, where] : file.key_locations) {
-    const std::string prefix = "solver.ipopt.";
-    if (key.rfind(prefix, 0) != 0) continue;
-    if (message.find("option '" + key.substr(prefix.size()) + "'") != std::string::npos) {
-      return where.str() + ": " + message;
-    }
-  }
-  if (message.find("Ipopt rejected option") != std::string::npos) {
-    return "--ipopt: " + message;
-  }
-  return file.path + ": " + message;
-}
-
-void describe(const io::ProblemFile& file, std::ostream& err) {
-  const ocp::Problem& p = file.problem;
-  err << "problem '" << file.name << "' ("
-      << (file.builtin.empty() ? "expressions" : "built-in model " + file.builtin) << "), "
-      << p.num_phases() << (p.num_phases() == 1 ? " phase" : " phases") << ", "
-      << p.num_parameters() << " parameters\n";
+void describe_stage(const io::StageFile& stage, std::ostream& err) {
+  const ocp::Problem& p = stage.problem;
   for (int i = 0; i < p.num_phases(); ++i) {
     const ocp::Phase& ph = p.phase(i);
-    const auto& g = file.solve.grids[i];
+    const auto& g = stage.solve.grids[i];
     err << "  phase '" << ph.name() << "': " << ph.num_states() << " states, " << ph.num_controls()
         << " controls, " << ph.path_constraints().size() << " path constraints, "
         << transcription::to_string(g.scheme) << " on " << g.mesh.intervals() << " intervals, t0 "
@@ -61,7 +37,7 @@ void describe(const io::ProblemFile& file, std::ostream& err) {
                                           format_number(ph.final_time().upper) + "]")
         << "\n";
   }
-  const nlp::SolverOptions& s = file.solve.solver;
+  const nlp::SolverOptions& s = stage.solve.solver;
   err << "  solver: tolerance " << format_number(s.tolerance) << ", at most " << s.max_iterations
       << " iterations, " << (s.exact_hessian ? "exact" : "limited-memory") << " Hessian";
   for (const auto& [name, value] : s.ipopt) {
@@ -69,73 +45,137 @@ void describe(const io::ProblemFile& file, std::ostream& err) {
     std::visit([&err](const auto& v) { err << v; }, value);
   }
   err << "\n";
+  if (stage.refinement) {
+    const refine::RefinementOptions& r = *stage.refinement;
+    err << "  refinement: tolerance " << format_number(r.tolerance) << " ("
+        << (r.criterion == refine::Criterion::kRelativeError ? "relative" : "defect")
+        << "), at most " << r.max_rounds << " rounds and " << r.max_intervals << " intervals\n";
+  }
+}
+
+void describe(const io::ProblemFile& file, std::ostream& err) {
+  const ocp::Problem& p = file.problem;
+  err << "problem '" << file.name << "' ("
+      << (file.builtin.empty() ? "expressions" : "built-in model " + file.builtin) << "), "
+      << p.num_phases() << (p.num_phases() == 1 ? " phase" : " phases") << ", "
+      << p.num_parameters() << " parameters";
+  if (file.continuation) err << ", " << file.stages.size() << " continuation stages";
+  err << "\n";
+  for (const io::StageFile& stage : file.stages) {
+    if (file.continuation) {
+      err << " stage '" << stage.name << "' ("
+          << (stage.builtin.empty() ? "expressions" : "built-in model " + stage.builtin) << ")"
+          << (stage.warm_start_multipliers ? "" : ", without the previous multipliers") << "\n";
+    }
+    describe_stage(stage, err);
+  }
   if (!file.start_path.empty()) err << "  guess: from " << file.start_path << "\n";
+  if (file.seed) err << "  guess: from the seeder of model " << file.stages.front().builtin << "\n";
 }
 
 }  // namespace
+
+RouteRun solve_and_write(const io::ProblemFile& file, const solution::Solution* start,
+                         const Progress& progress, OutputRequest request) {
+  RouteRun run;
+  try {
+    run.route = run_route(file, start, progress);
+  } catch (const InputError& e) {
+    throw InputError(locate_solver_error(file, e.what()));
+  }
+  if (!run.route.evaluation_error.empty()) {
+    const io::StageFile& stage = file.stages[static_cast<std::size_t>(run.route.failed_stage)];
+    const auto why = io::explain_non_finite(stage.expressions, run.route.evaluation_error);
+    run.diagnosis = why ? *why : std::string();
+    run.code = kNotSolved;
+    return run;
+  }
+  const solution::Solution& solution = run.route.final_solution();
+  if (solution.status == nlp::SolveStatus::kEvaluationError) {
+    const io::StageFile& stage = file.stages[static_cast<std::size_t>(run.route.last_stage())];
+    const auto why = io::explain_non_finite(stage.expressions, solution.message);
+    run.diagnosis = why ? *why : std::string();
+  }
+  run.code = run.route.succeeded() ? kSolved : kNotSolved;
+  request.route = &run.route;
+  request.diagnosis = run.diagnosis;
+  request.exit_code = run.code;
+  if (request.member) request.member->iterations = run.route.result.total_iterations();
+  run.report = write_outputs(file, solution, request);
+  run.written = true;
+  return run;
+}
 
 int solve_command(const SolveArgs& args, std::ostream& out, std::ostream& err) {
   const auto t_start = Clock::now();
   io::ProblemFile file = io::load_problem_file(args.file);
   apply_overrides(args.overrides, file);
+  if (file.sweep) return sweep_command(args, file, out, err);
+  if (args.jobs > 1) {
+    throw UsageError("-j runs the members of a sweep in parallel; " + args.file +
+                     " has no 'sweep'");
+  }
+  if (args.first_member > 0) throw UsageError("--members needs a file with 'sweep'");
   const double parse_seconds = seconds_since(t_start);
   if (args.verbosity.verbose) describe(file, err);
 
-  SolveOptions options = file.solve;
-  if (!args.verbosity.quiet) {
-    auto printed = std::make_shared<bool>(false);
-    options.callback = [&err, printed](const nlp::IterationInfo& i) {
-      char line[120];
-      if (!*printed) {
-        err << " iter      objective    inf_pr    inf_du        mu\n";
-        *printed = true;
-      }
-      std::snprintf(line, sizeof line, "%5d%c %14.7e %9.2e %9.2e %9.2e\n", i.iteration,
-                    i.restoration ? 'r' : ' ', i.objective, i.primal_infeasibility,
-                    i.dual_infeasibility, i.mu);
-      err << line << std::flush;
-      return true;
-    };
-  }
-
-  solution::Solution solution;
-  try {
-    solution = file.start ? dcol::solve(file.problem, options, *file.start)
-                          : dcol::solve(file.problem, options);
-  } catch (const EvaluationError& e) {
-    err << file.path << ": evaluation error: " << e.what() << "\n";
-    const auto why = io::explain_non_finite(file.expressions, e.what());
-    if (why) err << "  " << *why << "\n";
-    return kNotSolved;
-  } catch (const InputError& e) {
-    throw InputError(locate_solver_error(file, e.what()));
-  }
-  std::string diagnosis;
-  if (solution.status == nlp::SolveStatus::kEvaluationError) {
-    const auto why = io::explain_non_finite(file.expressions, solution.message);
-    diagnosis = why ? *why : std::string();
-  }
-  const int code = solution.succeeded() ? kSolved : kNotSolved;
-
+  Progress progress;
+  progress.err = args.verbosity.quiet ? nullptr : &err;
   OutputRequest request;
   request.folder = args.output.empty() ? file.output.folder : args.output;
   if (!args.output.empty()) file.key_locations.erase("output.folder");
   request.plots = !args.no_plots;
   request.parse_seconds = parse_seconds;
   request.started = t_start;
-  request.diagnosis = diagnosis;
-  request.exit_code = code;
-  const OutputReport written = write_outputs(file, solution, request);
+  const RouteRun run = solve_and_write(file, nullptr, progress, request);
+  const RouteOutcome& route = run.route;
+  if (!run.written) {
+    const std::string stage = file.continuation
+                                  ? "stage '" + file.stages[route.failed_stage].name + "': "
+                                  : std::string();
+    err << file.path << ": " << stage << "evaluation error: " << route.evaluation_error << "\n";
+    if (!run.diagnosis.empty()) err << "  " << run.diagnosis << "\n";
+    return kNotSolved;
+  }
 
+  const solution::Solution& solution = route.final_solution();
   const std::string status = nlp::to_string(solution.status);
-  out << file.name << ": " << (solution.succeeded() ? "solved" : "NOT solved") << " (" << status
+  const bool refined = !route.result.stages.back().refinement.empty();
+  const double seconds = file.continuation || refined
+                             ? route.result.total_seconds()
+                             : solution.setup_seconds + solution.wall_seconds;
+  out << file.name << ": " << (route.succeeded() ? "solved" : "NOT solved") << " (" << status
       << "), objective " << format_number(solution.objective, 12) << " after "
-      << solution.iterations << " iterations in "
-      << format_number(solution.setup_seconds + solution.wall_seconds, 3) << " s\n";
+      << route.result.total_iterations() << " iterations in " << format_number(seconds, 3)
+      << " s\n";
+  if (file.continuation) {
+    for (std::size_t i = 0; i < file.stages.size(); ++i) {
+      out << "  stage " << file.stages[i].name << ": ";
+      if (i >= route.result.stages.size()) {
+        out << "not run\n";
+        continue;
+      }
+      const StageResult& r = route.result.stages[i];
+      out << nlp::to_string(r.solution.status) << ", objective "
+          << format_number(r.solution.objective, 12) << ", " << stage_iterations(r)
+          << " iterations";
+      if (!r.refinement.empty()) {
+        out << " in " << r.refinement.size() << " refinement rounds (" << r.refinement_stop << ")";
+      }
+      out << ", " << format_number(r.seconds, 3) << " s\n";
+    }
+    if (!route.succeeded()) out << "  " << route.result.message << "\n";
+  } else if (refined) {
+    const StageResult& r = route.result.stages.back();
+    int intervals = 0;
+    for (const auto& ph : r.solution.phases) intervals += ph.intervals();
+    out << "  refinement: " << r.refinement_stop << " after " << r.refinement.size()
+        << (r.refinement.size() == 1 ? " round" : " rounds") << ", " << intervals << " intervals\n";
+  }
   if (!solution.succeeded() && solution.message != status) {
     out << "  " << solution.message << "\n";
   }
-  if (!diagnosis.empty()) out << "  " << diagnosis << "\n";
+  if (!run.diagnosis.empty()) out << "  " << run.diagnosis << "\n";
   for (const auto& ph : solution.phases) {
     out << "  phase " << ph.name << ": t0 = " << format_number(ph.t0, 12)
         << ", tf = " << format_number(ph.tf, 12) << "\n";
@@ -144,13 +184,13 @@ int solve_command(const SolveArgs& args, std::ostream& out, std::ostream& err) {
     out << "  parameter " << solution.parameter_names[static_cast<std::size_t>(i)] << " = "
         << format_number(solution.parameters[i], 12) << "\n";
   }
-  out << "results in " << written.folder << ":";
-  for (const std::string& f : written.files) out << " " << f;
+  out << "results in " << run.report.folder << ":";
+  for (const std::string& f : run.report.files) out << " " << f;
   out << "\n";
-  for (const std::string& note : written.notes) {
+  for (const std::string& note : run.report.notes) {
     if (!args.verbosity.quiet || note.rfind("gnuplot", 0) == 0) err << note << "\n";
   }
-  return code;
+  return run.code;
 }
 
 }  // namespace dcol::cli

@@ -64,14 +64,27 @@ constexpr int kMaxSamplesPerInterval = 1000;
 // ---- Keys of each level of the schema -------------------------------------------------------
 
 const std::vector<std::string> kTopLevelKeys = {
-    "name",     "description",     "model", "constants", "parameters", "phases",
-    "linkages", "objective_scale", "grid",  "guess",     "solver",     "output"};
-// Extension points: top-level keys reserved for features being built elsewhere. They are
-// rejected as unknown (with a note that they are reserved) until they exist. To add one: move its
-// name from kReservedKeys to kTopLevelKeys, give it a list of its own keys like those below, parse
-// it in Parser::parse_extensions() into a new field of ProblemFile, document it in
-// docs/problem_files.md, and test its errors like the other keys'.
-const std::vector<std::string> kReservedKeys = {"refinement", "continuation", "seed"};
+    "name",       "description",     "model", "constants", "parameters", "phases",
+    "linkages",   "objective_scale", "grid",  "guess",     "seed",       "solver",
+    "refinement", "continuation",    "sweep", "output"};
+// Extension points: a new top-level key goes into kTopLevelKeys, gets a list of its own keys like
+// those below, is parsed in Parser::parse_route() (or in build_stage() when stages may replace it)
+// into a field of ProblemFile, is documented in docs/problem_files.md, and has its errors tested
+// like the other keys'.
+// The keys a continuation stage may set; the other top-level keys belong to the whole route.
+const std::vector<std::string> kStageKeys = {
+    "name", "model", "constants", "grid", "solver", "refinement", "warm_start_multipliers"};
+const std::vector<std::string> kRefinementKeys = {
+    "tolerance",        "criterion",     "violation_tolerance", "optimality_tolerance",
+    "max_rounds",       "max_intervals", "max_insert",          "safety",
+    "trapezoidal_first"};
+const std::vector<std::string> kCriterionNames = {"relative", "defect"};
+const std::vector<std::string> kSeedKeys = {"from"};
+const std::vector<std::string> kSweepKeys = {"argument", "values", "warm_start"};
+const std::vector<std::string> kWarmStartNames = {"neighbour", "none"};
+constexpr int kMaxRefinementRounds = 1000;
+constexpr int kMaxInsert = 1000;
+constexpr std::size_t kMaxSweepValues = 100000;
 
 const std::vector<std::string> kModelKeys = {"builtin", "parameters"};
 const std::vector<std::string> kParameterKeys = {"name", "lower", "upper", "guess", "scale"};
@@ -91,7 +104,8 @@ const std::vector<std::string> kSolverKeys = {
     "tolerance", "constraint_tolerance", "max_iterations", "max_cpu_seconds",
     "hessian",   "user_scaling",         "ipopt"};
 const std::vector<std::string> kOutputKeys = {"folder", "plots", "samples_per_interval"};
-const std::vector<std::string> kPlotNames = {"states", "controls", "path"};
+const std::vector<std::string> kPlotNames = {"states", "controls", "path", "costates",
+                                             "hamiltonian"};
 const std::vector<std::string> kSchemeNames = {"trapezoidal", "hermite-simpson",
                                                "hermite-simpson-compressed"};
 
@@ -163,6 +177,13 @@ bool is_identifier(const std::string& s) {
   return true;
 }
 
+// Names that may name a folder: letters, digits, '_', '-', '.', not starting with '.'.
+bool is_file_name(const std::string& s) {
+  return !s.empty() && s[0] != '.' &&
+         s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") ==
+             std::string::npos;
+}
+
 std::string format_number(double v) {
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
   char buf[32];
@@ -213,7 +234,8 @@ struct Unit {
 
 class Parser {
  public:
-  Parser(std::string path, const std::string& text) : path_(std::move(path)) {
+  Parser(std::string path, const std::string& text, ParseOptions options)
+      : path_(std::move(path)), options_(options) {
     std::istringstream in(text);
     for (std::string line; std::getline(in, line);) {
       if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -231,16 +253,13 @@ class Parser {
               "'phases' (a model of expressions)");
     }
     expect_map(root, "the problem file");
-    check_keys(root, kTopLevelKeys, "the problem file", true);
+    check_keys(root, kTopLevelKeys, "the problem file");
     file_.path = path_;
     file_.hash = fnv1a64_hex(text);
     file_.name = fs::path(path_).stem().string();
     if (root["name"]) {
       file_.name = scalar(root["name"], "'name'");
-      if (file_.name.empty() ||
-          file_.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                       "0123456789_-.") != std::string::npos ||
-          file_.name[0] == '.') {
+      if (!is_file_name(file_.name)) {
         fail(root["name"],
              "'name' must be letters, digits, '_', '-' or '.' (it names the "
              "result folder), got '" +
@@ -259,37 +278,13 @@ class Parser {
                        "it)");
         }
       }
-      parse_builtin(root["model"]);
-    } else {
-      if (!root["phases"]) {
-        fail(root,
-             "missing required key: a problem file needs 'model' (a built-in model) or "
-             "'phases' (a model of expressions)");
-      }
-      parse_constants(root["constants"]);
-      parse_parameters(root["parameters"]);
-      parse_phases(root["phases"]);
-      parse_linkages(root["linkages"]);
-      if (root["objective_scale"]) {
-        const double s = number(root["objective_scale"], "'objective_scale'");
-        if (!(s >= 0.0) || std::isinf(s)) {
-          fail(root["objective_scale"],
-               "'objective_scale' must be a finite number >= 0 (0: "
-               "automatic)");
-        }
-        file_.problem.set_objective_scale(s);
-      }
-      try {
-        file_.problem.validate();
-      } catch (const InputError& e) {
-        fail(root["phases"], e.what());
-      }
+    } else if (!root["phases"] && !root["continuation"]) {
+      fail(root,
+           "missing required key: a problem file needs 'model' (a built-in model) or "
+           "'phases' (a model of expressions)");
     }
-    parse_grids(root["grid"]);
-    parse_guess(root["guess"]);
-    parse_solver(root["solver"]);
     parse_output(root["output"]);
-    parse_extensions(root);
+    parse_route(root);
     return std::move(file_);
   }
 
@@ -359,19 +354,23 @@ class Parser {
   }
 
   // Keys must be names from `allowed`, each at most once.
+  // `stage`: the map is a continuation stage, where top-level keys get their own message.
   void check_keys(const YAML::Node& map, const std::vector<std::string>& allowed,
-                  const std::string& what, bool top_level = false) const {
+                  const std::string& what, bool stage = false) const {
     std::map<std::string, int> seen;
     for (const auto& kv : map) {
       const YAML::Node key = kv.first;
       if (!key.IsScalar()) fail(key, "expected a key name in " + what + ", got " + kind_of(key));
       const std::string& k = key.Scalar();
       if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) {
-        const bool reserved = top_level && std::find(kReservedKeys.begin(), kReservedKeys.end(),
-                                                     k) != kReservedKeys.end();
-        fail(key, "unknown key '" + k + "' in " + what +
-                      (reserved ? " (reserved for a feature that is not available yet)"
-                                : suggestion(k, allowed)) +
+        if (stage &&
+            std::find(kTopLevelKeys.begin(), kTopLevelKeys.end(), k) != kTopLevelKeys.end()) {
+          fail(key, "'" + k + "' cannot be set in " + what +
+                        " (it belongs to the whole route: give it at the top level); a stage "
+                        "may set: " +
+                        join(allowed));
+        }
+        fail(key, "unknown key '" + k + "' in " + what + suggestion(k, allowed) +
                       "; expected one of: " + join(allowed));
       }
       const auto [pos, inserted] = seen.emplace(k, key.Mark().line + 1);
@@ -685,23 +684,43 @@ class Parser {
 
   // ---- Built-in models ----------------------------------------------------------------------
 
-  void parse_builtin(const YAML::Node& m) {
+  // The built-in model of a stage: `over` (the stage's `model`, may be missing) replaces `top`
+  // (the top-level `model`, may be missing). Naming the same model, or none, keeps the top-level
+  // parameters and overrides them by name; naming another model starts from its defaults.
+  void parse_builtin(const YAML::Node& top, const YAML::Node& over, const std::string& label) {
     const ModelRegistry& registry = ModelRegistry::builtin();
-    if (m.IsMap()) {
-      check_keys(m, kModelKeys, "'model'");
-    } else if (!m.IsScalar()) {
-      fail(m,
-           "expected a map {builtin: NAME, parameters: {...}} or a built-in model's name for "
-           "'model', got " +
-               kind_of(m));
+    const std::string top_what = "'model'";
+    const std::string over_what = "'model' of " + label;
+    auto check_node = [&](const YAML::Node& m, const std::string& what) {
+      if (m.IsMap()) {
+        check_keys(m, kModelKeys, what);
+      } else if (!m.IsScalar()) {
+        fail(m,
+             "expected a map {builtin: NAME, parameters: {...}} or a built-in model's name for " +
+                 what + ", got " + kind_of(m));
+      }
+    };
+    if (top) check_node(top, top_what);
+    if (over) check_node(over, over_what);
+    const bool over_names = over && (over.IsScalar() || over["builtin"]);
+    if (over && !over_names && !top) {
+      fail(over, "missing required key 'builtin' in " + over_what +
+                     " (there is no top-level built-in model whose parameters it could change)");
     }
     // YAML::Node assignment writes through to the node, so choose the node without reassigning.
-    const YAML::Node name_node = m.IsMap() ? require(m, "builtin", "'model'") : m;
+    const YAML::Node name_node = over_names
+                                     ? (over.IsMap() ? over["builtin"] : over)
+                                     : (top.IsMap() ? require(top, "builtin", top_what) : top);
     const std::string name = scalar(name_node, "the built-in model's name");
     const BuiltinModel* model = registry.find(name);
     if (model == nullptr) {
       fail(name_node, "unknown built-in model '" + name + "'" + suggestion(name, registry.names()) +
                           "; the built-in models are: " + join(registry.names()));
+    }
+    std::string top_name;
+    if (top) {
+      const YAML::Node t = top.IsMap() ? top["builtin"] : top;
+      if (t && t.IsScalar()) top_name = t.Scalar();
     }
     ModelArguments args;
     std::vector<std::string> arg_names;
@@ -709,11 +728,17 @@ class Parser {
       arg_names.push_back(a.name);
       if (a.kind == ModelArgument::Kind::kNumber) {
         args.set_number(a.name, a.default_number);
+        sweep_candidates_.insert(a.name);
       } else {
         args.set_path(a.name, a.default_path);
       }
     }
-    if (m.IsMap() && m["parameters"]) {
+    std::vector<YAML::Node> layers;
+    if (top && top.IsMap() && top["parameters"] && (!over_names || top_name == name)) {
+      layers.push_back(top);
+    }
+    if (over && over.IsMap() && over["parameters"]) layers.push_back(over);
+    for (const YAML::Node& m : layers) {
       const std::string what = "the parameters of model '" + name + "'";
       for (const auto& [key, value] : named_entries(m["parameters"], what)) {
         const auto it =
@@ -731,27 +756,73 @@ class Parser {
         }
       }
     }
+    if (sweep_value_) {
+      const std::string& argument = file_.sweep->argument;
+      const auto it = std::find_if(model->arguments.begin(), model->arguments.end(),
+                                   [&](const ModelArgument& a) { return a.name == argument; });
+      if (it != model->arguments.end()) {
+        if (it->kind != ModelArgument::Kind::kNumber) {
+          fail_location(sweep_argument_location_, "the sweep argument '" + argument +
+                                                      "' is a path argument of model '" + name +
+                                                      "'; a sweep varies a number");
+        }
+        args.set_number(argument, *sweep_value_);
+        sweep_stages_.push_back(stage_name_);
+      }
+    }
+    sweep_models_.insert(name);
+    const YAML::Node& at = over ? over : top;
     try {
       file_.problem = model->make(args);
       file_.problem.validate();
     } catch (const InputError& e) {
-      fail(m, "built-in model '" + name + "': " + e.what());
+      fail(at, "built-in model '" + name + "': " + e.what());
     }
     file_.builtin = name;
+    model_arguments_ = std::move(args);
   }
 
   // ---- Constants and parameters -------------------------------------------------------------
 
-  void parse_constants(const YAML::Node& n) {
+  // `over`: a stage's `constants`, new values for some of the top-level ones (by name).
+  void parse_constants(const YAML::Node& n, const YAML::Node& over, const std::string& label) {
+    std::vector<std::string> names;
+    if (n) {
+      for (const auto& entry : named_entries(n, "'constants'")) names.push_back(entry.first);
+    }
+    for (const std::string& c : names) sweep_candidates_.insert(c);
+    std::map<std::string, YAML::Node> overrides;
+    if (over) {
+      const std::string what = "'constants' of " + label;
+      for (const auto& [key, value] : named_entries(over, what)) {
+        if (std::find(names.begin(), names.end(), key) == names.end()) {
+          fail_key(over, key,
+                   "'" + key + "' in " + what + " is not a top-level constant" +
+                       suggestion(key, names) +
+                       " (a stage gives new values to the file's constants); the constants "
+                       "are: " +
+                       join(names));
+        }
+        overrides.emplace(key, value);
+      }
+    }
     if (!n) return;
-    for (const auto& [name, value] : named_entries(n, "'constants'")) {
+    for (const auto& [name, given] : named_entries(n, "'constants'")) {
       if (!is_identifier(name)) {
         fail_key(n, name,
                  "constant names must be letters, digits and '_' not starting with a "
                  "digit, got '" +
                      name + "'");
       }
-      const double v = number(value, "constant '" + name + "'");
+      const auto o = overrides.find(name);
+      const YAML::Node value = o != overrides.end() ? o->second : given;
+      double v = 0.0;
+      if (sweep_value_ && file_.sweep->argument == name) {
+        v = *sweep_value_;
+        sweep_stages_.push_back(stage_name_);
+      } else {
+        v = number(value, "constant '" + name + "'");
+      }
       if (!std::isfinite(v)) fail(value, "constant '" + name + "' must be finite");
       try {
         constants_.add_constant(name, v);
@@ -761,6 +832,30 @@ class Parser {
       for (const auto& kv : n) {
         if (kv.first.Scalar() == name) constant_list_.push_back({name, v, kv.first});
       }
+    }
+  }
+
+  // The model of expressions: constants, parameters, phases, linkages, objective scale.
+  void parse_expression_model(const YAML::Node& root, const YAML::Node& stage_constants,
+                              const std::string& label) {
+    sweep_expressions_ = true;
+    parse_constants(root["constants"], stage_constants, label);
+    parse_parameters(root["parameters"]);
+    parse_phases(root["phases"]);
+    parse_linkages(root["linkages"]);
+    if (root["objective_scale"]) {
+      const double s = number(root["objective_scale"], "'objective_scale'");
+      if (!(s >= 0.0) || std::isinf(s)) {
+        fail(root["objective_scale"],
+             "'objective_scale' must be a finite number >= 0 (0: "
+             "automatic)");
+      }
+      file_.problem.set_objective_scale(s);
+    }
+    try {
+      file_.problem.validate();
+    } catch (const InputError& e) {
+      fail(root["phases"], e.what());
     }
   }
 
@@ -1285,8 +1380,10 @@ class Parser {
     return g;
   }
 
-  void parse_grids(const YAML::Node& top) {
+  // The top-level grid, then each phase's own, then the stage's (`over`), key by key.
+  void parse_grids(const YAML::Node& top, const YAML::Node& over, const std::string& label) {
     const GridSpec all = grid(top, "'grid'");
+    const GridSpec stage = grid(over, "'grid' of " + label);
     const int phases = file_.problem.num_phases();
     file_.solve.grids.clear();
     for (int i = 0; i < phases; ++i) {
@@ -1297,6 +1394,8 @@ class Parser {
         if (own.has_scheme) g.scheme = own.scheme;
         if (own.has_mesh) g.mesh = own.mesh;
       }
+      if (stage.has_scheme) g.scheme = stage.scheme;
+      if (stage.has_mesh) g.mesh = stage.mesh;
       transcription::PhaseGrid pg;
       pg.scheme = g.scheme;
       pg.mesh = g.mesh;
@@ -1432,16 +1531,17 @@ class Parser {
     phase.set_guess(std::move(g));
   }
 
-  void parse_solver(const YAML::Node& n) {
+  // Applies the keys of `n` to the options parsed so far (a stage's over the top-level ones).
+  void parse_solver(const YAML::Node& n, const std::string& what) {
     nlp::SolverOptions& o = file_.solve.solver;
     if (!n) return;
-    expect_map(n, "'solver'");
-    check_keys(n, kSolverKeys, "'solver'");
+    expect_map(n, what);
+    check_keys(n, kSolverKeys, what);
     auto positive = [&](const char* key, double& out) {
       if (!n[key]) return;
-      const double v = number(n[key], std::string("'") + key + "' of 'solver'");
+      const double v = number(n[key], std::string("'") + key + "' of " + what);
       if (!(v > 0.0) || std::isinf(v)) {
-        fail(n[key], std::string("'") + key + "' of 'solver' must be a finite number > 0");
+        fail(n[key], std::string("'") + key + "' of " + what + " must be a finite number > 0");
       }
       out = v;
     };
@@ -1449,20 +1549,19 @@ class Parser {
     positive("constraint_tolerance", o.constraint_tolerance);
     positive("max_cpu_seconds", o.max_cpu_seconds);
     if (n["max_iterations"]) {
-      o.max_iterations = integer(n["max_iterations"], "'max_iterations' of 'solver'", 0, 100000000);
+      o.max_iterations = integer(n["max_iterations"], "'max_iterations' of " + what, 0, 100000000);
     }
     if (n["hessian"]) {
-      const std::string h = scalar(n["hessian"], "'hessian' of 'solver'");
+      const std::string h = scalar(n["hessian"], "'hessian' of " + what);
       if (h != "exact" && h != "limited-memory") {
-        fail(n["hessian"], "'hessian' of 'solver' must be exact or limited-memory, got '" + h +
+        fail(n["hessian"], "'hessian' of " + what + " must be exact or limited-memory, got '" + h +
                                "'" + suggestion(h, {"exact", "limited-memory"}));
       }
       o.exact_hessian = h == "exact";
     }
-    if (n["user_scaling"])
-      o.user_scaling = boolean(n["user_scaling"], "'user_scaling' of 'solver'");
+    if (n["user_scaling"]) o.user_scaling = boolean(n["user_scaling"], "'user_scaling' of " + what);
     if (n["ipopt"]) {
-      for (const auto& [name, value] : named_entries(n["ipopt"], "'ipopt' of 'solver'")) {
+      for (const auto& [name, value] : named_entries(n["ipopt"], "'ipopt' of " + what)) {
         if (!value.IsScalar()) {
           fail(value, "expected a number or a text for Ipopt option '" + name + "', got " +
                           kind_of(value));
@@ -1470,6 +1569,75 @@ class Parser {
         o.ipopt[name] = ipopt_value(value.Scalar());
         file_.key_locations["solver.ipopt." + name] = location(value);
       }
+    }
+  }
+
+  // A tolerance: a finite number > 0, or (when `may_be_off`) off / inf for no limit.
+  double tolerance(const YAML::Node& n, const std::string& what, bool may_be_off) const {
+    if (n.IsScalar() && folded(n.Scalar()) == "off") {
+      if (may_be_off) return kInf;
+      fail(n, what + " must be a finite number > 0");
+    }
+    const double v = number(n, what);
+    if (!(v > 0.0) || (std::isinf(v) && !may_be_off)) {
+      fail(n, what + (may_be_off ? " must be a number > 0, or off (inf) for no limit"
+                                 : " must be a finite number > 0"));
+    }
+    return v;
+  }
+
+  // Applies `refinement` (true, false or a map of RefinementOptions) to `r`; the keys of a map
+  // replace those of the options parsed so far.
+  void apply_refinement(const YAML::Node& n, const std::string& what,
+                        std::optional<refine::RefinementOptions>& r) const {
+    if (!n) return;
+    if (n.IsScalar()) {
+      if (boolean(n, what + " (true, false or a map of options)")) {
+        if (!r) r.emplace();
+      } else {
+        r.reset();
+      }
+      return;
+    }
+    expect_map(n, what);
+    check_keys(n, kRefinementKeys, what);
+    if (!r) r.emplace();
+    refine::RefinementOptions& o = *r;
+    const auto key_what = [&](const char* key) { return std::string("'") + key + "' of " + what; };
+    if (n["tolerance"]) o.tolerance = tolerance(n["tolerance"], key_what("tolerance"), false);
+    if (n["criterion"]) {
+      const std::string c = scalar(n["criterion"], key_what("criterion"));
+      if (c != "relative" && c != "defect") {
+        fail(n["criterion"], key_what("criterion") + " must be relative or defect, got '" + c +
+                                 "'" + suggestion(c, kCriterionNames));
+      }
+      o.criterion =
+          c == "relative" ? refine::Criterion::kRelativeError : refine::Criterion::kDefect;
+    }
+    if (n["violation_tolerance"]) {
+      o.violation_tolerance =
+          tolerance(n["violation_tolerance"], key_what("violation_tolerance"), true);
+    }
+    if (n["optimality_tolerance"]) {
+      o.optimality_tolerance =
+          tolerance(n["optimality_tolerance"], key_what("optimality_tolerance"), true);
+    }
+    if (n["max_rounds"]) {
+      o.max_rounds = integer(n["max_rounds"], key_what("max_rounds"), 1, kMaxRefinementRounds);
+    }
+    if (n["max_intervals"]) {
+      o.max_intervals = integer(n["max_intervals"], key_what("max_intervals"), 1, kMaxIntervals);
+    }
+    if (n["max_insert"]) {
+      o.max_insert = integer(n["max_insert"], key_what("max_insert"), 1, kMaxInsert);
+    }
+    if (n["safety"]) {
+      const double v = number(n["safety"], key_what("safety"));
+      if (!(v > 0.0 && v <= 1.0)) fail(n["safety"], key_what("safety") + " must lie in (0, 1]");
+      o.safety = v;
+    }
+    if (n["trapezoidal_first"]) {
+      o.trapezoidal_first = boolean(n["trapezoidal_first"], key_what("trapezoidal_first"));
     }
   }
 
@@ -1489,12 +1657,14 @@ class Parser {
     if (n["plots"]) {
       const YAML::Node p = n["plots"];
       if (p.IsScalar()) {
-        o.plot_states = o.plot_controls = o.plot_path = boolean(p, "'plots' of 'output'");
+        o.plot_states = o.plot_controls = o.plot_path = o.plot_costates = o.plot_hamiltonian =
+            boolean(p, "'plots' of 'output'");
       } else {
         expect_sequence(p,
                         "'plots' of 'output' (true, false, or a list of states, controls, "
-                        "path)");
-        o.plot_states = o.plot_controls = o.plot_path = false;
+                        "path, costates, hamiltonian)");
+        o.plot_states = o.plot_controls = o.plot_path = o.plot_costates = o.plot_hamiltonian =
+            false;
         for (std::size_t i = 0; i < p.size(); ++i) {
           const std::string s = scalar(p[i], "an entry of 'plots'");
           if (s == "states") {
@@ -1503,6 +1673,10 @@ class Parser {
             o.plot_controls = true;
           } else if (s == "path") {
             o.plot_path = true;
+          } else if (s == "costates") {
+            o.plot_costates = true;
+          } else if (s == "hamiltonian") {
+            o.plot_hamiltonian = true;
           } else {
             fail(p[i], "unknown plot '" + s + "'" + suggestion(s, kPlotNames) +
                            "; the plots are: " + join(kPlotNames));
@@ -1517,11 +1691,235 @@ class Parser {
     }
   }
 
-  // ---- Extension points ---------------------------------------------------------------------
-  // Keys still being designed (kReservedKeys: refinement, continuation, seed) are parsed here
-  // once they exist, after everything they may refer to (phases, grids, solver options).
-  // Until then check_keys() rejects them as unknown, so this has nothing to read.
-  void parse_extensions(const YAML::Node& root) { (void)root; }
+  // ---- The route: continuation stages, seed, sweep --------------------------------------------
+
+  // A key of a stage, or a missing node for the problem itself (no stage).
+  YAML::Node key_of(const YAML::Node& stage, const char* key) const {
+    return stage.IsDefined() && stage.IsMap() ? stage[key] : empty_map_["missing"];
+  }
+
+  void parse_route(const YAML::Node& root) {
+    std::vector<YAML::Node> stages;
+    if (const YAML::Node cont = root["continuation"]) {
+      expect_sequence(cont, "'continuation' (a list of stages)");
+      if (cont.size() == 0) fail(cont, "'continuation' needs at least one stage");
+      std::map<std::string, std::size_t> seen;
+      for (std::size_t i = 0; i < cont.size(); ++i) {
+        const YAML::Node stage = cont[i];
+        const std::string ordinal = "stage " + std::to_string(i + 1) + " of 'continuation'";
+        expect_map(stage, ordinal);
+        check_keys(stage, kStageKeys, ordinal, true);
+        std::string name = "stage_" + std::to_string(i + 1);
+        if (stage["name"]) {
+          name = scalar(stage["name"], "the name of " + ordinal);
+          if (!is_file_name(name)) {
+            fail(stage["name"], "the name of " + ordinal +
+                                    " must be letters, digits, '_', '-' or '.', got '" + name +
+                                    "'");
+          }
+        }
+        const auto [pos, inserted] = seen.emplace(name, i + 1);
+        if (!inserted) {
+          fail(stage["name"] ? stage["name"] : stage,
+               "duplicate stage name '" + name + "' (stage " + std::to_string(pos->second) +
+                   " has it too)");
+        }
+        stages.push_back(stage);
+        stage_names_.push_back(name);
+      }
+      file_.continuation = true;
+    } else {
+      stages.push_back(empty_map_["missing"]);
+      stage_names_.push_back(file_.name);
+    }
+    if (root["seed"] && root["guess"]) {
+      fail_key(root, "seed", "give either 'seed' (the model's seeder) or 'guess', not both");
+    }
+    parse_seed(root["seed"]);
+    parse_sweep(root["sweep"]);
+    const int member = options_.sweep_member;
+    const int members = file_.sweep ? static_cast<int>(file_.sweep->values.size()) : 1;
+    if (member < 0 || member >= members) {
+      throw InputError(path_ + ": sweep member " + std::to_string(member + 1) +
+                       " does not exist; " +
+                       (file_.sweep ? "the sweep has " + std::to_string(members) + " members"
+                                    : std::string("the file has no sweep")));
+    }
+    std::vector<StageFile> route = build_route(root, stages, member);
+    if (file_.sweep) {
+      Sweep& sweep = *file_.sweep;
+      if (sweep_stages_.empty()) {
+        const std::vector<std::string> candidates(sweep_candidates_.begin(),
+                                                  sweep_candidates_.end());
+        const std::vector<std::string> models(sweep_models_.begin(), sweep_models_.end());
+        std::string owner = "a constant of the file";
+        if (!models.empty()) {
+          owner = std::string("a numeric argument of model") + (models.size() > 1 ? "s " : " ") +
+                  "'" + join(models) + "'" + (sweep_expressions_ ? " or a constant" : "");
+        }
+        fail_location(sweep_argument_location_, "the sweep argument '" + sweep.argument +
+                                                    "' is not " + owner +
+                                                    suggestion(sweep.argument, candidates) +
+                                                    "; the candidates are: " + join(candidates));
+      }
+      sweep.stages = sweep_stages_;
+      if (options_.check_sweep_members) {
+        for (int k = 0; k < members; ++k) {
+          if (k == member) continue;
+          try {
+            build_route(root, stages, k);
+          } catch (const ProblemFileError& e) {
+            fail(sweep_value_nodes_[static_cast<std::size_t>(k)],
+                 "sweep member " + std::to_string(k + 1) + " (" + sweep.argument + " = " +
+                     format_number(sweep.values[static_cast<std::size_t>(k)]) + "): " + e.reason() +
+                     (e.where().line > 0 ? " (at " + e.where().str() + ")" : std::string()));
+          }
+        }
+      }
+    }
+    file_.stages = std::move(route);
+    const StageFile& last = file_.stages.back();
+    file_.builtin = last.builtin;
+    file_.problem = last.problem;
+    file_.solve = last.solve;
+    file_.refinement = last.refinement;
+    file_.expressions = last.expressions;
+    if (file_.seed) {
+      const StageFile& first = file_.stages.front();
+      const BuiltinModel* model =
+          first.builtin.empty() ? nullptr : ModelRegistry::builtin().find(first.builtin);
+      if (model == nullptr || !model->seed) {
+        std::vector<std::string> seeded;
+        for (const std::string& n : ModelRegistry::builtin().names()) {
+          if (ModelRegistry::builtin().find(n)->seed) seeded.push_back(n);
+        }
+        fail_location(
+            file_.key_locations.at("seed"),
+            "'seed' needs a built-in model with a seeder; " +
+                (first.builtin.empty() ? std::string("the first stage is a model of expressions")
+                                       : "model '" + first.builtin + "' has none") +
+                " (the models with seeders: " + join(seeded) + ")");
+      }
+    }
+  }
+
+  std::vector<StageFile> build_route(const YAML::Node& root, const std::vector<YAML::Node>& stages,
+                                     int member) {
+    sweep_value_.reset();
+    if (file_.sweep) sweep_value_ = file_.sweep->values[static_cast<std::size_t>(member)];
+    sweep_stages_.clear();
+    std::vector<StageFile> route;
+    for (std::size_t i = 0; i < stages.size(); ++i) {
+      route.push_back(build_stage(root, stages[i], static_cast<int>(i)));
+    }
+    return route;
+  }
+
+  // The stage's keys replace the top-level ones; the grid, solver and refinement maps key by key,
+  // the model's parameters and the constants by name.
+  StageFile build_stage(const YAML::Node& root, const YAML::Node& stage, int index) {
+    stage_name_ = stage_names_[static_cast<std::size_t>(index)];
+    const std::string label = file_.continuation ? "stage '" + stage_name_ + "'" : "the file";
+    file_.problem = ocp::Problem();
+    file_.solve = SolveOptions();
+    file_.builtin.clear();
+    file_.expressions.clear();
+    model_arguments_ = ModelArguments();
+    constants_ = ExpressionCompiler(0);
+    constant_list_.clear();
+    parameter_names_.clear();
+    parameter_nodes_.clear();
+    phase_names_.clear();
+    phase_grid_nodes_.clear();
+
+    const YAML::Node stage_model = key_of(stage, "model");
+    const YAML::Node stage_constants = key_of(stage, "constants");
+    if (stage_model || root["model"]) {
+      parse_builtin(root["model"], stage_model, label);
+      if (stage_constants) {
+        fail_key(stage, "constants",
+                 "'constants' of " + label + " need a model of expressions; " + label +
+                     " uses the built-in model '" + file_.builtin +
+                     "' (change its arguments in 'model: {parameters: ...}')");
+      }
+    } else {
+      if (!root["phases"]) {
+        fail(stage, "missing required key: " + label +
+                        " has no 'model', and the file has neither 'model' nor 'phases' for it "
+                        "to inherit");
+      }
+      parse_expression_model(root, stage_constants, label);
+    }
+    parse_grids(root["grid"], key_of(stage, "grid"), label);
+    if (index == 0) parse_guess(root["guess"]);
+    parse_solver(root["solver"], "'solver'");
+    parse_solver(key_of(stage, "solver"), "'solver' of " + label);
+
+    StageFile s;
+    s.name = stage_name_;
+    apply_refinement(root["refinement"], "'refinement'", s.refinement);
+    apply_refinement(key_of(stage, "refinement"), "'refinement' of " + label, s.refinement);
+    if (const YAML::Node w = key_of(stage, "warm_start_multipliers")) {
+      s.warm_start_multipliers = boolean(w, "'warm_start_multipliers' of " + label);
+    }
+    s.builtin = file_.builtin;
+    s.arguments = model_arguments_;
+    s.problem = std::move(file_.problem);
+    s.solve = file_.solve;
+    s.expressions = std::move(file_.expressions);
+    return s;
+  }
+
+  void parse_seed(const YAML::Node& n) {
+    if (!n) return;
+    file_.key_locations["seed"] = location(n);
+    if (n.IsScalar()) {
+      file_.seed = boolean(n, "'seed' (true, false or {from: model})");
+      return;
+    }
+    expect_map(n, "'seed' (true, false or {from: model})");
+    check_keys(n, kSeedKeys, "'seed'");
+    const YAML::Node from = require(n, "from", "'seed'");
+    const std::string f = scalar(from, "'from' of 'seed'");
+    if (f != "model") {
+      fail(from, "unknown seed source '" + f + "'" + suggestion(f, {"model"}) +
+                     "; a seed comes from 'model' (the built-in model's seeder)");
+    }
+    file_.seed = true;
+  }
+
+  void parse_sweep(const YAML::Node& n) {
+    if (!n) return;
+    expect_map(n, "'sweep'");
+    check_keys(n, kSweepKeys, "'sweep'");
+    Sweep s;
+    const YAML::Node argument = require(n, "argument", "'sweep'");
+    s.argument = identifier(argument, "'argument' of 'sweep'");
+    sweep_argument_location_ = location(argument);
+    const YAML::Node values = require(n, "values", "'sweep'");
+    expect_sequence(values, "'values' of 'sweep'");
+    if (values.size() == 0) fail(values, "'values' of 'sweep' needs at least one value");
+    if (values.size() > kMaxSweepValues) {
+      fail(values, "'values' of 'sweep' has " + std::to_string(values.size()) +
+                       " values; at most " + std::to_string(kMaxSweepValues));
+    }
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      const std::string what = "value " + std::to_string(i + 1) + " of 'sweep'";
+      const double v = number(values[i], what);
+      if (!std::isfinite(v)) fail(values[i], what + " must be finite");
+      s.values.push_back(v);
+      sweep_value_nodes_.push_back(values[i]);
+    }
+    if (n["warm_start"]) {
+      const std::string w = scalar(n["warm_start"], "'warm_start' of 'sweep'");
+      if (w != "neighbour" && w != "none") {
+        fail(n["warm_start"], "'warm_start' of 'sweep' must be neighbour or none, got '" + w + "'" +
+                                  suggestion(w, kWarmStartNames));
+      }
+      s.neighbour_warm_start = w == "neighbour";
+    }
+    file_.sweep = std::move(s);
+  }
 
   static std::variant<int, double, std::string> ipopt_value(const std::string& s) {
     if (!s.empty() && s.find_first_not_of("+-0123456789") == std::string::npos &&
@@ -1543,9 +1941,25 @@ class Parser {
   };
 
   std::string path_;
+  ParseOptions options_;
   fs::path dir_;
   std::vector<std::string> lines_;
   ProblemFile file_;
+  // Lookups in it give missing nodes (for stages that do not exist).
+  const YAML::Node empty_map_{YAML::NodeType::Map};
+  // The route being built: the stages' names, the stage at hand, its model's arguments.
+  std::vector<std::string> stage_names_;
+  std::string stage_name_;
+  ModelArguments model_arguments_;
+  // The sweep: the value of the member being built, the stages that took it, and the names it
+  // could have meant (for messages).
+  std::optional<double> sweep_value_;
+  std::vector<std::string> sweep_stages_;
+  std::set<std::string> sweep_candidates_;
+  std::set<std::string> sweep_models_;
+  bool sweep_expressions_ = false;  // some stage is a model of expressions
+  FileLocation sweep_argument_location_;
+  std::vector<YAML::Node> sweep_value_nodes_;
   ExpressionCompiler constants_{0};
   std::vector<Constant> constant_list_;
   std::vector<std::string> parameter_names_;
@@ -1560,8 +1974,9 @@ const std::vector<std::string>& problem_file_keys() {
   return kTopLevelKeys;
 }
 
-ProblemFile parse_problem_file(const std::string& text, const std::string& path) {
-  Parser parser(path, text);
+ProblemFile parse_problem_file(const std::string& text, const std::string& path,
+                               const ParseOptions& options) {
+  Parser parser(path, text, options);
   try {
     return parser.parse(text);
   } catch (const YAML::Exception& e) {
@@ -1572,7 +1987,7 @@ ProblemFile parse_problem_file(const std::string& text, const std::string& path)
   }
 }
 
-ProblemFile load_problem_file(const std::string& path) {
+ProblemFile load_problem_file(const std::string& path, const ParseOptions& options) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) {
     throw ProblemFileError(FileLocation{path, 0, 0}, "is a folder, not a problem file");
@@ -1581,7 +1996,7 @@ ProblemFile load_problem_file(const std::string& path) {
   if (!in) throw ProblemFileError(FileLocation{path, 0, 0}, "cannot open the problem file");
   std::ostringstream bytes;
   bytes << in.rdbuf();
-  return parse_problem_file(bytes.str(), path);
+  return parse_problem_file(bytes.str(), path, options);
 }
 
 }  // namespace dcol::io

@@ -20,7 +20,8 @@ Matrix6 reduced_mass(const ShuttleArm& arm, const Eigen::Vector3d& phi, const Ei
 
 }  // namespace
 
-ShuttleSeed shuttle_rest_to_rest_seed(const ShuttleArm& arm, double q3_initial, int samples) {
+ShuttleSeed shuttle_rest_to_rest_seed(const ShuttleArm& arm, double q3_initial, int samples,
+                                      double motion_time) {
   const ShuttleArmParameters& p = arm.parameters();
   seed::ManipulatorLimits limits;
   limits.mass_matrix = [&arm](const VectorXd& q) -> MatrixXd {
@@ -44,7 +45,14 @@ ShuttleSeed shuttle_rest_to_rest_seed(const ShuttleArm& arm, double q3_initial, 
   ShuttleSeed out;
   out.time = r2r.time;
   const int k = std::max(samples, 3);
-  const seed::TrajectorySamples s = r2r.trajectory.sample_uniform(k);
+  seed::TrajectorySamples s = r2r.trajectory.sample_uniform(k);
+  if (motion_time > 0.0) {
+    const double stretch = motion_time / r2r.time;
+    s.time *= stretch;
+    s.velocity /= stretch;
+    s.control /= stretch * stretch;
+    out.time = motion_time;
+  }
   ocp::Guess& g = out.guess;
   g.time = s.time;
   g.states = MatrixXd::Zero(12, k);

@@ -105,6 +105,18 @@ double inside(double lo, double hi, double preferred) {
   return 0.0;
 }
 
+// Betts' rules bring quantities to unit size; those already within a factor kScaleBand of it are
+// left alone (scaling them only perturbs Ipopt's path: measured 13 -> 121 iterations on the
+// brachistochrone at 1000 intervals), the others are brought to the band's edge. Continuous in
+// the typical size.
+constexpr double kScaleBand = 10.0;
+double scale_for(double typical) {
+  if (!(typical > 0.0) || !std::isfinite(typical)) return 1.0;
+  if (typical > kScaleBand) return kScaleBand / typical;
+  if (typical < 1.0 / kScaleBand) return 1.0 / (kScaleBand * typical);
+  return 1.0;
+}
+
 double typical_from_bounds(double lo, double hi) {
   double typical = 0.0;
   if (std::isfinite(lo)) typical = std::max(typical, std::abs(lo));
@@ -847,29 +859,32 @@ void Transcription::Impl::compute_scaling() {
     for (int i = 0; i < nx + nu; ++i) {
       double magnitude = 0.0;
       for (int var : points) magnitude = std::max(magnitude, std::abs(v0[var + i]));
-      const double typ = i < nx
-                             ? typical(phase.state_scale()[i], phase.state_lower()[i],
-                                       phase.state_upper()[i], magnitude)
-                             : typical(phase.control_scale()[i - nx], phase.control_lower()[i - nx],
-                                       phase.control_upper()[i - nx], magnitude);
-      for (int var : points) x_scale[var + i] = 1.0 / typ;
+      const double user = i < nx ? phase.state_scale()[i] : phase.control_scale()[i - nx];
+      const double typ = i < nx ? typical(user, phase.state_lower()[i], phase.state_upper()[i],
+                                          magnitude)
+                                : typical(user, phase.control_lower()[i - nx],
+                                          phase.control_upper()[i - nx], magnitude);
+      // A scale the user gives is used as it is; derived ones only outside the band.
+      const double factor = user > 0 ? 1.0 / user : scale_for(typ);
+      for (int var : points) x_scale[var + i] = factor;
       if (i < nx) {
         for (int k = 0; k < pl.mesh.intervals(); ++k) {
           const int row = pl.defect_row + k * pl.defect_rows_per_interval;
-          g_scale[row + i] = 1.0 / typ;
-          if (pl.defect_rows_per_interval == 2 * nx) g_scale[row + nx + i] = 1.0 / typ;
+          g_scale[row + i] = factor;
+          if (pl.defect_rows_per_interval == 2 * nx) g_scale[row + nx + i] = factor;
         }
       }
     }
     // Time bounds are often loose (a final time in [0.1, 100] for a 2-s manoeuvre): the guessed
     // duration is the better typical size (measured: 36 -> 11 iterations on the brachistochrone).
     const double duration = std::abs(phase.final_time().guess - phase.initial_time().guess);
-    if (pl.t0 >= 0) x_scale[pl.t0] = 1.0 / std::max({duration, std::abs(v0[pl.t0]), 1e-12});
-    if (pl.tf >= 0) x_scale[pl.tf] = 1.0 / std::max({duration, std::abs(v0[pl.tf]), 1e-12});
+    if (pl.t0 >= 0) x_scale[pl.t0] = scale_for(std::max(duration, std::abs(v0[pl.t0])));
+    if (pl.tf >= 0) x_scale[pl.tf] = scale_for(std::max(duration, std::abs(v0[pl.tf])));
   }
   for (int i = 0; i < layout.num_parameters; ++i) {
     const auto& p = problem.parameters()[i];
-    x_scale[layout.parameter + i] = 1.0 / typical(p.scale, p.lower, p.upper, std::abs(p.guess));
+    x_scale[layout.parameter + i] =
+        p.scale > 0 ? 1.0 / p.scale : scale_for(typical(p.scale, p.lower, p.upper, std::abs(p.guess)));
   }
   // Inequality and equality rows other than defects: by the size of their finite bounds.
   for (int row = 0; row < layout.num_constraints; ++row) {
@@ -881,7 +896,7 @@ void Transcription::Impl::compute_scaling() {
     }();
     if (defect) continue;
     const double typ = typical_from_bounds(g_lower[row], g_upper[row]);
-    g_scale[row] = 1.0 / std::max(1.0, typ);
+    g_scale[row] = scale_for(std::max(1.0, typ));
   }
   if (problem.objective_scale() > 0) {
     objective_scale = problem.objective_scale();
@@ -894,7 +909,7 @@ void Transcription::Impl::compute_scaling() {
     } catch (const std::exception&) {
       ok = false;
     }
-    objective_scale = ok ? 1.0 / std::max(1.0, std::abs(f0)) : 1.0;
+    objective_scale = ok ? scale_for(std::abs(f0)) : 1.0;
     values_valid_ = jacobians_valid_ = false;
     cached_x_.setConstant(std::nan(""));
   }

@@ -16,7 +16,8 @@ set(dcol_cli_cases
   "two_phase_min_time_expressions|expressions/two_phase_min_time.yaml|1.9999999|2.0000001|1.9999999|2.0000001"
   "hypersensitive|hypersensitive.yaml|3.3622242|3.3622249|10000|10000"
   "hypersensitive_expressions|expressions/hypersensitive.yaml|3.3622242|3.3622249|10000|10000"
-  "cart_pole|examples/cart_pole.yaml|58.807572|58.807580|2|2")
+  "cart_pole|examples/cart_pole.yaml|58.807572|58.807580|2|2"
+  "bryson_denham_continuation|examples/bryson_denham_continuation.yaml|3.999999|4.000001|1|1")
 foreach(case IN LISTS dcol_cli_cases)
   string(REPLACE "|" ";" fields "${case}")
   list(GET fields 0 name)

@@ -19,7 +19,10 @@ struct ShuttleSeed {
   double peak_torque_ratio = 0.0;  // max |u_i| / torque bound along the seed
 };
 
+// With motion_time > 0 the motion is stretched to that duration: without gravity the dynamics
+// scale exactly (time by k, rates by 1/k, torques by 1/k^2), so the seed stays consistent; this
+// seeds fixed-time problems such as minimum energy at 100 s.
 ShuttleSeed shuttle_rest_to_rest_seed(const ShuttleArm& arm, double q3_initial,
-                                      int samples = 201);
+                                      int samples = 201, double motion_time = 0.0);
 
 }  // namespace dcol::models

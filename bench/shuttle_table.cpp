@@ -1,0 +1,204 @@
+// The shuttle problems end to end, for the peer comparison (bench/peers/casadi_shuttle.py):
+// Table 1's eleven minimum-energy problems (t_f = 100 s) on 23 uniform intervals of separated
+// Hermite-Simpson, exact Hessian, Ipopt tolerance 1e-8, each solved
+//   - cold: from dcol's default guess (states linear between the fixed end values, controls 0),
+//   - warm: from its neighbour's solution (q3(0) = 2.205 first, from the linear guess),
+// and the minimum-time problem for q3(0) = 1.9 from the cold minimum-energy solution on the same
+// grid (the paper's route: energy at 100 s, then time).
+//
+//   shuttle_table                     a markdown table
+//   shuttle_table --json              one JSON object per row
+//   shuttle_table --dynamics-check N  N random states: x, u, dx/dt, M, b, p_cs and the wall
+//                                     distance as JSON lines, for an independent model to match
+//
+// Exit code 0 when every solve converged (or the check printed), 1 otherwise, 2 on bad arguments.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "dcol/models/shuttle_problems.hpp"
+#include "dcol/solve.hpp"
+
+namespace {
+
+using dcol::VectorXd;
+using dcol::models::ShuttleArm;
+using dcol::models::ShuttleProblemOptions;
+
+struct Row {
+  std::string problem;  // "energy q3(0)=2.205", "time q3(0)=1.9"
+  std::string mode;     // cold, warm, route
+  std::string guess;    // what the solve started from
+  double q3 = 0.0;
+  dcol::solution::Solution s;
+};
+
+dcol::SolveOptions table_options() {
+  dcol::SolveOptions o;
+  o.grid = {dcol::transcription::Scheme::kHermiteSimpsonSeparated,
+            dcol::transcription::Mesh::uniform(23)};
+  o.solver.tolerance = 1e-8;
+  o.solver.constraint_tolerance = 1e-8;
+  o.solver.exact_hessian = true;
+  o.solver.max_iterations = 3000;
+  // Post-processing (re-simulation, dense constraint check) is not part of either tool's solve;
+  // leaving it out keeps the timings comparable with CasADi's.
+  o.verify_by_simulation = false;
+  o.check_between_nodes = false;
+  return o;
+}
+
+void print_vector(const char* name, const double* v, int n, bool comma = true) {
+  std::printf("\"%s\": [", name);
+  for (int i = 0; i < n; ++i) std::printf("%s%.17g", i ? ", " : "", v[i]);
+  std::printf("]%s", comma ? ", " : "");
+}
+
+// Random states spread over the joint box, with attitudes and rates larger than any manoeuvre
+// reaches, so that every term of M and b shows up in the comparison.
+int dynamics_check(int count) {
+  const ShuttleArm arm;
+  const dcol::models::ShuttleWallDistance wall(arm);
+  const auto& p = arm.parameters();
+  std::mt19937 rng(20240601);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int c = 0; c < count; ++c) {
+    VectorXd x(12), u(3), dx(12), none(0), g(1);
+    for (int i = 0; i < 3; ++i) {
+      x[i] = 0.5 * unit(rng);
+      x[3 + i] = p.joint_lower[i] + 0.5 * (unit(rng) + 1.0) * (p.joint_upper[i] - p.joint_lower[i]);
+      x[6 + i] = 0.05 * unit(rng);
+      x[9 + i] = 0.5 * unit(rng);
+      u[i] = p.torque_bound * unit(rng);
+    }
+    dcol::VecIn<double> xi(x.data(), 12), ui(u.data(), 3), pi(none.data(), 0);
+    dcol::VecOut<double> dxo(dx.data(), 12), go(g.data(), 1);
+    arm(xi, ui, pi, 0.0, dxo);
+    wall(xi, ui, pi, 0.0, go);
+    const Eigen::Matrix<double, 6, 6> m = arm.mass_matrix(x);
+    const Eigen::Matrix<double, 6, 1> b = arm.bias(x);
+    const Eigen::Vector3d pcs = arm.satellite_centre(x.segment<3>(3));
+    std::printf("{");
+    print_vector("x", x.data(), 12);
+    print_vector("u", u.data(), 3);
+    print_vector("dx", dx.data(), 12);
+    print_vector("M", m.data(), 36);  // column-major; M is symmetric anyway
+    print_vector("b", b.data(), 6);
+    print_vector("p_cs", pcs.data(), 3);
+    std::printf("\"wall\": %.17g}\n", g[0]);
+  }
+  return 0;
+}
+
+void print_row(const Row& r, bool json) {
+  const auto& s = r.s;
+  if (json) {
+    std::printf(
+        "{\"problem\": \"%s\", \"mode\": \"%s\", \"q3_initial\": %.6g, \"status\": \"%s\", "
+        "\"objective\": %.12g, \"iterations\": %d, \"setup_s\": %.6g, \"solve_s\": %.6g, "
+        "\"eval_s\": %.6g, \"tf\": %.12g, \"guess\": \"%s\"}\n",
+        r.problem.c_str(), r.mode.c_str(), r.q3, dcol::nlp::to_string(s.status), s.objective,
+        s.iterations, s.setup_seconds, s.wall_seconds, s.evaluation_seconds,
+        s.phases.empty() ? std::nan("") : s.phases[0].tf, r.guess.c_str());
+  } else {
+    std::printf("| %s | %s | %s | %.9g | %d | %.1f | %.1f | %s |\n", r.problem.c_str(),
+                r.mode.c_str(), dcol::nlp::to_string(s.status), s.objective, s.iterations,
+                1e3 * s.setup_seconds, 1e3 * s.wall_seconds, r.guess.c_str());
+  }
+  std::fflush(stdout);
+}
+
+std::string energy_name(double q3) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "energy q3(0)=%.3f", q3);
+  return buf;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool json = false;
+  for (int a = 1; a < argc; ++a) {
+    if (std::strcmp(argv[a], "--json") == 0) {
+      json = true;
+    } else if (std::strcmp(argv[a], "--dynamics-check") == 0) {
+      const int count = a + 1 < argc ? std::atoi(argv[a + 1]) : 20;
+      if (count <= 0 || count > 100000) {
+        std::fprintf(stderr, "shuttle_table: bad count for --dynamics-check\n");
+        return 2;
+      }
+      return dynamics_check(count);
+    } else {
+      std::fprintf(stderr, "usage: shuttle_table [--json] [--dynamics-check N]\n");
+      return 2;
+    }
+  }
+
+  const ShuttleArm arm;
+  const dcol::SolveOptions options = table_options();
+  if (!json) {
+    std::printf(
+        "| member | mode | status | objective | iter | setup ms | solve ms | guess |\n"
+        "|---|---|---|---|---|---|---|---|\n");
+  }
+  bool all_ok = true;
+  auto energy = [&](double q3) {
+    ShuttleProblemOptions po;
+    po.q3_initial = q3;
+    return dcol::models::shuttle_min_energy(arm, po);
+  };
+
+  // Cold: every member from the linear guess. The solution for q3(0) = 1.9 starts the
+  // minimum-time solve below.
+  dcol::solution::Solution energy_19;
+  for (double q3 : dcol::models::shuttle_arm::kTable1InitialQ3) {
+    Row r{energy_name(q3), "cold", "linear", q3, dcol::solve(energy(q3), options)};
+    all_ok = all_ok && r.s.succeeded();
+    if (q3 == 1.9) energy_19 = r.s;
+    print_row(r, json);
+  }
+
+  // Warm: the family in Table 1's order, each member from its neighbour's solution. The layout is
+  // the same, so dcol restarts Ipopt from the raw iterate and multipliers (solve.cpp).
+  dcol::solution::Solution previous;
+  bool have_previous = false;
+  char guess[64];
+  double previous_q3 = 0.0;
+  for (double q3 : dcol::models::shuttle_arm::kTable1InitialQ3) {
+    std::snprintf(guess, sizeof guess, "neighbour q3(0)=%.3f", previous_q3);
+    Row r{energy_name(q3), "warm", have_previous ? guess : "linear (chain start)", q3,
+          have_previous ? dcol::solve(energy(q3), options, previous)
+                        : dcol::solve(energy(q3), options)};
+    all_ok = all_ok && r.s.succeeded();
+    // A failed member would poison the rest of the chain; restart from the last good one.
+    if (r.s.succeeded()) {
+      previous = r.s;
+      previous_q3 = q3;
+      have_previous = true;
+    }
+    print_row(r, json);
+  }
+
+  // Minimum time for q3(0) = 1.9 from the cold minimum-energy solution, t_f's guess 100 s. The
+  // layouts differ (t_f is a variable), and the energy problem's multipliers belong to another
+  // objective: primal start only, as the continuation's objective-change stages do.
+  {
+    ShuttleProblemOptions po;
+    po.q3_initial = 1.9;
+    dcol::SolveOptions o = options;
+    o.warm_start_multipliers = false;
+    Row r{"time q3(0)=1.900", "route", "energy q3(0)=1.900 (cold)", 1.9, {}};
+    if (energy_19.succeeded()) {
+      r.s = dcol::solve(dcol::models::shuttle_min_time(arm, po), o, energy_19);
+    } else {
+      r.s.message = "the minimum-energy solve failed";
+    }
+    all_ok = all_ok && r.s.succeeded();
+    print_row(r, json);
+  }
+  return all_ok ? 0 : 1;
+}

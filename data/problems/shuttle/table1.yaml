@@ -1,0 +1,15 @@
+# The paper's Table 1: minimum energy at tf = 100 s for the family of elbow angles q3(0), each
+# member started from the solution of the one before it (neighbour warm starts), the bay-wall
+# constraint on, separated Hermite-Simpson on 23 intervals (24 grid points).
+#   dcol solve data/problems/shuttle/table1.yaml [-j N]
+# writes results/shuttle_table1/member_K_VALUE/ and summary.csv, summary.json.
+name: shuttle_table1
+description: shuttle arm, minimum energy at tf = 100 s over q3(0), bay wall on (Table 1)
+model:
+  builtin: shuttle_min_energy
+  parameters: {final_time: 100, wall: 1}
+grid: {scheme: hermite-simpson, intervals: 23}
+sweep:
+  argument: q3_initial
+  values: [2.205, 2.204, 2.202, 2.150, 2.100, 2.050, 2.000, 1.950, 1.930, 1.925, 1.900]
+  warm_start: neighbour

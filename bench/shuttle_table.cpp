@@ -10,6 +10,11 @@
 //   shuttle_table --json              one JSON object per row
 //   shuttle_table --dynamics-check N  N random states: x, u, dx/dt, M, b, p_cs and the wall
 //                                     distance as JSON lines, for an independent model to match
+//   shuttle_table --nlp-dump          the transcribed NLPs (minimum energy for q3(0) = 2.205,
+//                                     minimum time for 1.9): bounds, scaling, the default start,
+//                                     and f, g, the Jacobian and the Hessian of the Lagrangian at
+//                                     a perturbed point, one JSON object per problem, so that a
+//                                     peer's transcription can be checked value by value
 //
 // Exit code 0 when every solve converged (or the check printed), 1 otherwise, 2 on bad arguments.
 #include <cmath>
@@ -52,9 +57,21 @@ dcol::SolveOptions table_options() {
   return o;
 }
 
+// Infinite bounds as Python's json reads them (Infinity), which strict JSON has no word for.
+void print_number(double v) {
+  if (std::isfinite(v)) {
+    std::printf("%.17g", v);
+  } else {
+    std::printf("%s", std::isnan(v) ? "NaN" : (v > 0 ? "Infinity" : "-Infinity"));
+  }
+}
+
 void print_vector(const char* name, const double* v, int n, bool comma = true) {
   std::printf("\"%s\": [", name);
-  for (int i = 0; i < n; ++i) std::printf("%s%.17g", i ? ", " : "", v[i]);
+  for (int i = 0; i < n; ++i) {
+    if (i) std::printf(", ");
+    print_number(v[i]);
+  }
   std::printf("]%s", comma ? ", " : "");
 }
 
@@ -90,6 +107,72 @@ int dynamics_check(int count) {
     print_vector("b", b.data(), 6);
     print_vector("p_cs", pcs.data(), 3);
     std::printf("\"wall\": %.17g}\n", g[0]);
+  }
+  return 0;
+}
+
+void print_triplets(const char* name, const dcol::SparsityPattern& pattern,
+                    const std::vector<double>& values) {
+  std::printf("\"%s\": [", name);
+  for (std::size_t k = 0; k < pattern.size(); ++k) {
+    std::printf("%s[%d, %d, %.17g]", k ? ", " : "", pattern[k].row, pattern[k].col, values[k]);
+  }
+  std::printf("], ");
+}
+
+int nlp_dump() {
+  const ShuttleArm arm;
+  const dcol::SolveOptions options = table_options();
+  ShuttleProblemOptions energy;
+  energy.q3_initial = 2.205;
+  ShuttleProblemOptions time = energy;
+  time.q3_initial = 1.9;
+  const dcol::ocp::Problem problems[2] = {dcol::models::shuttle_min_energy(arm, energy),
+                                          dcol::models::shuttle_min_time(arm, time)};
+  const char* names[2] = {"energy q3(0)=2.205", "time q3(0)=1.900"};
+  std::mt19937 rng(11);
+  std::normal_distribution<double> normal;
+  for (int i = 0; i < 2; ++i) {
+    dcol::transcription::Transcription nlp(problems[i], dcol::grids_for(problems[i], options));
+    const int n = nlp.num_variables(), m = nlp.num_constraints();
+    VectorXd xl(n), xu(n), gl(m), gu(m), xs(n), gs(m);
+    double fs = 1.0;
+    nlp.bounds(xl, xu, gl, gu);
+    nlp.scaling(fs, xs, gs);
+    const VectorXd x0 = nlp.initial_point();
+    // Away from the guess, where the dynamics and the wall distance are far from trivial: a
+    // random step of about a tenth of each variable's typical size.
+    VectorXd x1 = x0, lambda(m);
+    for (int k = 0; k < n; ++k) x1[k] += 0.1 * normal(rng) / xs[k];
+    for (int k = 0; k < m; ++k) lambda[k] = normal(rng);
+    double f0 = 0, f1 = 0;
+    std::vector<double> g0(m), g1(m), grad(n), jac(nlp.jacobian_pattern().size()),
+        hess(nlp.hessian_pattern().size());
+    const double sigma = 0.7;
+    nlp.objective(x0.data(), f0);
+    nlp.constraints(x0.data(), g0.data());
+    nlp.objective(x1.data(), f1);
+    nlp.constraints(x1.data(), g1.data());
+    nlp.gradient(x1.data(), grad.data());
+    nlp.jacobian(x1.data(), jac.data());
+    nlp.hessian(x1.data(), sigma, lambda.data(), hess.data());
+    std::printf("{\"problem\": \"%s\", \"objective_scale\": %.17g, \"sigma\": %.17g, ", names[i],
+                fs, sigma);
+    print_vector("x_lower", xl.data(), n);
+    print_vector("x_upper", xu.data(), n);
+    print_vector("g_lower", gl.data(), m);
+    print_vector("g_upper", gu.data(), m);
+    print_vector("x_scale", xs.data(), n);
+    print_vector("g_scale", gs.data(), m);
+    print_vector("x0", x0.data(), n);
+    print_vector("g0", g0.data(), m);
+    print_vector("x1", x1.data(), n);
+    print_vector("g1", g1.data(), m);
+    print_vector("grad1", grad.data(), n);
+    print_vector("lambda", lambda.data(), m);
+    print_triplets("jac1", nlp.jacobian_pattern(), jac);
+    print_triplets("hess1", nlp.hessian_pattern(), hess);
+    std::printf("\"f0\": %.17g, \"f1\": %.17g}\n", f0, f1);
   }
   return 0;
 }
@@ -132,8 +215,10 @@ int main(int argc, char** argv) {
         return 2;
       }
       return dynamics_check(count);
+    } else if (std::strcmp(argv[a], "--nlp-dump") == 0) {
+      return nlp_dump();
     } else {
-      std::fprintf(stderr, "usage: shuttle_table [--json] [--dynamics-check N]\n");
+      std::fprintf(stderr, "usage: shuttle_table [--json] [--dynamics-check N] [--nlp-dump]\n");
       return 2;
     }
   }

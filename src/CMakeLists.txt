@@ -27,6 +27,7 @@ add_library(dcol SHARED
   solution/adjoints.cpp
   solution/simulation.cpp
   solution/constraint_check.cpp
+  solution/report.cpp
   ocp/evaluator.cpp
   solution/writers.cpp
   io/json_writer.cpp

@@ -974,21 +974,38 @@ TEST(ProblemFileRoute, TheShuttleFilesParse) {
   EXPECT_EQ(table.stages[0].arguments.number("q3_initial"), 2.205);
   EXPECT_EQ(table.stages[0].arguments.number("wall"), 1.0);
 
-  const ProblemFile time = dcol::io::load_problem_file(dir + "min_time.yaml");
-  ASSERT_EQ(time.stages.size(), 2u);
-  EXPECT_EQ(time.stages[0].name, "energy");
-  EXPECT_EQ(time.stages[0].builtin, "shuttle_min_energy");
-  EXPECT_EQ(time.stages[0].arguments.number("final_time"), 100.0);
-  EXPECT_FALSE(time.stages[0].refinement);
-  EXPECT_EQ(time.stages[1].name, "time");
-  EXPECT_EQ(time.stages[1].builtin, "shuttle_min_time");
-  EXPECT_FALSE(time.stages[1].warm_start_multipliers);
-  ASSERT_TRUE(time.stages[1].refinement);
-  EXPECT_EQ(time.stages[1].refinement->tolerance, 1e-4);
-  EXPECT_EQ(time.stages[1].refinement->max_rounds, 3);
-  for (const auto& stage : time.stages) {
+  // The paper's route: energy with the wall at 100 s, then time.
+  const ProblemFile paper = dcol::io::load_problem_file(dir + "min_time_paper_route.yaml");
+  ASSERT_EQ(paper.stages.size(), 2u);
+  EXPECT_EQ(paper.stages[0].name, "energy");
+  EXPECT_EQ(paper.stages[0].builtin, "shuttle_min_energy");
+  EXPECT_EQ(paper.stages[0].arguments.number("final_time"), 100.0);
+  EXPECT_FALSE(paper.stages[0].refinement);
+  EXPECT_EQ(paper.stages[1].name, "time");
+  EXPECT_EQ(paper.stages[1].builtin, "shuttle_min_time");
+  EXPECT_FALSE(paper.stages[1].warm_start_multipliers);
+  ASSERT_TRUE(paper.stages[1].refinement);
+  for (const auto& stage : paper.stages) {
     EXPECT_EQ(stage.arguments.number("q3_initial"), 1.9);
     EXPECT_EQ(stage.arguments.number("wall"), 1.0);
+    EXPECT_EQ(stage.solve.grids[0].mesh.intervals(), 23);
+  }
+  // The main job's route: free space first, then the wall.
+  const ProblemFile time = dcol::io::load_problem_file(dir + "min_time.yaml");
+  ASSERT_EQ(time.stages.size(), 3u);
+  EXPECT_EQ(time.stages[0].builtin, "shuttle_min_energy");
+  EXPECT_EQ(time.stages[0].arguments.number("wall"), 0.0);
+  EXPECT_EQ(time.stages[1].builtin, "shuttle_min_time");
+  EXPECT_EQ(time.stages[1].arguments.number("wall"), 0.0);
+  EXPECT_FALSE(time.stages[1].warm_start_multipliers);
+  EXPECT_EQ(time.stages[2].builtin, "shuttle_min_time");
+  EXPECT_EQ(time.stages[2].arguments.number("wall"), 1.0);
+  EXPECT_FALSE(time.stages[2].warm_start_multipliers);
+  ASSERT_TRUE(time.stages[2].refinement);
+  EXPECT_EQ(time.stages[2].refinement->tolerance, 1e-3);
+  EXPECT_EQ(time.stages[2].refinement->max_rounds, 3);
+  for (const auto& stage : time.stages) {
+    EXPECT_EQ(stage.arguments.number("q3_initial"), 1.9);
     EXPECT_EQ(stage.solve.grids[0].mesh.intervals(), 23);
   }
   EXPECT_FALSE(time.problem.phase(0).final_time().fixed());

@@ -12,6 +12,7 @@
 #include "dcol/io/result_file.hpp"
 #include "dcol/io/trajectory_table.hpp"
 #include "dcol/refine/error_estimates.hpp"
+#include "dcol/solution/report.hpp"
 #include "plot.hpp"
 
 namespace dcol::cli {
@@ -260,6 +261,44 @@ OutputReport write_outputs(const io::ProblemFile& file, const solution::Solution
     w.end_object();
   });
   result.add_section("exit_code", [&](io::JsonWriter& w) { w.value(request.exit_code); });
+  // Kept alive until the result is written: the section writes it then.
+  const solution::Report summary = problem.num_phases() == static_cast<int>(solution.phases.size())
+                                       ? solution::make_report(problem, solution)
+                                       : solution::Report{};
+  if (!summary.phases.empty()) {
+    result.add_section("report", [&summary](io::JsonWriter& w) {
+      w.begin_array();
+      for (const auto& ph : summary.phases) {
+        w.begin_object();
+        w.field("phase", ph.name);
+        w.field("grid_points", ph.points);
+        w.key("active").begin_object();
+        for (const auto& a : ph.active) {
+          w.key(a.constraint).begin_array();
+          for (const auto& [from, to] : a.intervals) {
+            w.value(VectorXd((VectorXd(2) << from, to).finished()));
+          }
+          w.end_array();
+        }
+        w.end_object();
+        w.key("control_share_at_bound").begin_object();
+        for (const auto& [name, share] : ph.control_at_bound) w.field(name, share);
+        w.end_object();
+        w.key("final_state").begin_object();
+        for (const auto& [name, v] : ph.final_state) w.field(name, v);
+        w.end_object();
+        w.key("max_abs_state").begin_object();
+        for (const auto& [name, v] : ph.max_abs_state) w.field(name, v);
+        w.end_object();
+        if (ph.has_hamiltonian) {
+          w.field("hamiltonian_mean", ph.hamiltonian_mean);
+          w.field("hamiltonian_spread", ph.hamiltonian_spread);
+        }
+        w.end_object();
+      }
+      w.end_array();
+    });
+  }
   result.add_section("final_times", [&](io::JsonWriter& w) {
     w.begin_array();
     for (const auto& ph : solution.phases) w.value(ph.tf);

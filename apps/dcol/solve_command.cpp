@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "dcol/core/error.hpp"
+#include "dcol/solution/report.hpp"
 #include "output.hpp"
 #include "route.hpp"
 
@@ -176,9 +177,47 @@ int solve_command(const SolveArgs& args, std::ostream& out, std::ostream& err) {
     out << "  " << solution.message << "\n";
   }
   if (!run.diagnosis.empty()) out << "  " << run.diagnosis << "\n";
-  for (const auto& ph : solution.phases) {
-    out << "  phase " << ph.name << ": t0 = " << format_number(ph.t0, 12)
-        << ", tf = " << format_number(ph.tf, 12) << "\n";
+  const io::StageFile* last_stage =
+      file.continuation && !file.stages.empty()
+          ? &file.stages[std::min(route.result.stages.size(), file.stages.size()) - 1]
+          : nullptr;
+  const ocp::Problem& problem = last_stage != nullptr ? last_stage->problem : file.problem;
+  if (problem.num_phases() == static_cast<int>(solution.phases.size())) {
+    const solution::Report report = solution::make_report(problem, solution);
+    for (const auto& ph : report.phases) {
+      out << "  phase " << ph.name << ": t0 = " << format_number(ph.t0, 12)
+          << ", tf = " << format_number(ph.tf, 12) << ", " << ph.points << " grid points\n";
+      for (const auto& a : ph.active) {
+        out << "    " << a.constraint << " active on";
+        for (const auto& [from, to] : a.intervals) {
+          out << " [" << format_number(from, 4) << ", " << format_number(to, 4) << "]";
+        }
+        out << "\n";
+      }
+      if (!ph.control_at_bound.empty()) {
+        out << "    share of time at a bound:";
+        for (const auto& [name, share] : ph.control_at_bound) {
+          out << " " << name << " " << format_number(100.0 * share, 3) << " %";
+        }
+        out << "\n";
+      }
+      out << "    at tf:";
+      for (const auto& [name, v] : ph.final_state) out << " " << name << " " << format_number(v, 4);
+      out << "\n    largest |value|:";
+      for (const auto& [name, v] : ph.max_abs_state)
+        out << " " << name << " " << format_number(v, 4);
+      out << "\n";
+      if (ph.has_hamiltonian) {
+        out << "    Hamiltonian: mean " << format_number(ph.hamiltonian_mean, 6) << ", spread "
+            << format_number(ph.hamiltonian_spread, 3) << "\n";
+      }
+    }
+  }
+  if (solution.simulation.done) {
+    out << "  simulation: largest state deviation "
+        << format_number(solution.simulation.max_deviation, 3) << " (" << solution.simulation.state
+        << " at t = " << format_number(solution.simulation.time, 4) << "), at the end "
+        << format_number(solution.simulation.final_deviation, 3) << "\n";
   }
   for (Index i = 0; i < solution.parameters.size(); ++i) {
     out << "  parameter " << solution.parameter_names[static_cast<std::size_t>(i)] << " = "

@@ -68,9 +68,6 @@ WALL_X1, WALL_X3 = (2.3, 2.5), 0.3
 TABLE1_Q3 = [2.205, 2.204, 2.202, 2.150, 2.100, 2.050, 2.000, 1.950, 1.930, 1.925, 1.900]
 TF_ENERGY, TF_MIN, TF_MAX = 100.0, 10.0, 300.0
 INTERVALS = 23
-# Typical sizes (dcol's shuttle_problems.cpp): attitude, joints, attitude rates, joint rates.
-STATE_TYP = [0.05] * 3 + [1.0] * 3 + [2e-3] * 3 + [0.03] * 3
-CONTROL_TYP = [U_MAX] * 3
 NX, NU = 12, 3
 INF = float("inf")
 
@@ -149,14 +146,19 @@ def model(ca):
     bodies, pcs = chain(ca, q)
     total = sum(m for m, _, _, _ in bodies)
     com = sum((m * p for m, _, p, _ in bodies), ca.SX.zeros(3)) / total
+    # Body angular velocity of the shuttle (frame S), from R_IS^T dR_IS/dt.
+    w = r_is.T @ ca.reshape(ca.jtimes(ca.vec(r_is), phi, dphi), 3, 3)
+    omega_s = ca.vertcat(w[2, 1], w[0, 2], w[1, 0])
     T = 0
     for m, inertia, p, rot in bodies:
-        # Inertial CoM position with the system CoM at the origin; velocities by forward AD.
-        v = ca.jtimes(r_is @ (p - com), th, dth)
-        r_ib = r_is @ rot
-        r_dot = ca.reshape(ca.jtimes(ca.vec(r_ib), th, dth), 3, 3)
-        w = r_ib.T @ r_dot  # body angular velocity, skew form
-        omega = ca.vertcat(w[2, 1], w[0, 2], w[1, 0])
+        # CoM velocity in the inertial frame, expressed in S (its length is frame-free): the
+        # shuttle's rotation carries the offset from the system CoM, which the joints also move.
+        # Expressing it in S leaves phi only in omega_s, which keeps the expressions small.
+        rho = p - com
+        v = ca.cross(omega_s, rho) + ca.jtimes(rho, q, dq)
+        # Body angular velocity: the shuttle's, seen from the body, plus the joints' own.
+        wr = rot.T @ ca.reshape(ca.jtimes(ca.vec(rot), q, dq), 3, 3)
+        omega = rot.T @ omega_s + ca.vertcat(wr[2, 1], wr[0, 2], wr[1, 0])
         T += 0.5 * m * ca.dot(v, v) + 0.5 * ca.dot(omega, inertia @ omega)
     M = ca.hessian(T, dth)[0]
     momentum = ca.gradient(T, dth)
@@ -234,17 +236,19 @@ def check_model(ca, fns, shuttle_table, count):
 # The transcription.
 
 class Transcription:
-    """The NLP of one shuttle problem in dcol's layout; `scaled` states it in dcol's scaled
-    variables (v = x / typical size), otherwise in physical units."""
+    """The NLP of one shuttle problem in dcol's layout.
 
-    def __init__(self, ca, fns, min_time, form, scaled):
-        self.min_time, self.scaled = min_time, scaled
+    `scales` (x_scale, g_scale, objective_scale, as dcol hands them to Ipopt; read from
+    shuttle_table --nlp-dump so that the two NLPs stay the same when dcol's scaling rules change)
+    states it in the scaled variables v = x * x_scale; None states it in physical units."""
+
+    def __init__(self, ca, fns, min_time, form, scales):
+        self.min_time, self.scaled = min_time, scales is not None
         n = INTERVALS
-        typ = STATE_TYP + CONTROL_TYP
-        self.typ = ([TF_ENERGY] if min_time else []) + typ * (2 * n + 1)
-        if not scaled:
-            self.typ = [1.0] * len(self.typ)
-        self.nv = len(self.typ)
+        self.nv = (1 if min_time else 0) + (2 * n + 1) * (NX + NU)
+        self.typ = [1 / s for s in scales["x_scale"]] if scales else [1.0] * self.nv
+        self.objective_scale = scales["objective_scale"] if scales else 1.0
+        assert len(self.typ) == self.nv, "dcol's NLP has another layout"
         self.node = [(1 if min_time else 0) + 2 * k * (NX + NU) for k in range(n + 1)]
         self.mid = [self.node[k] + NX + NU for k in range(n)]
         t0 = time.perf_counter()
@@ -262,29 +266,28 @@ class Transcription:
         else:  # one call of each Function over all points: a small expression graph
             F = fns["f"].map(len(pts))(X, U)
             D = fns["wall"].map(len(pts))(X[3:6, :])
-        sx = ca.DM(STATE_TYP) if scaled else ca.DM.ones(NX)
         g = []
         for k in range(n):
             a, b, m = k, k + 1, n + 1 + k  # columns of node k, node k + 1, midpoint k
-            g.append((X[:, b] - X[:, a] - h / 6 * (F[:, a] + 4 * F[:, m] + F[:, b])) / sx)
-            g.append((X[:, m] - (X[:, a] + X[:, b]) / 2 - h / 8 * (F[:, a] - F[:, b])) / sx)
+            g.append(X[:, b] - X[:, a] - h / 6 * (F[:, a] + 4 * F[:, m] + F[:, b]))
+            g.append(X[:, m] - (X[:, a] + X[:, b]) / 2 - h / 8 * (F[:, a] - F[:, b]))
         g.append(D.T)
+        g = ca.vertcat(*g)
+        self.ng = g.shape[0]
         self.ng_defects = 2 * n * NX
+        if scales:
+            assert len(scales["g_scale"]) == self.ng, "dcol's NLP has other constraints"
+            g = g * ca.DM(scales["g_scale"])
         if min_time:
-            f = tf / TF_ENERGY if scaled else tf
+            f = tf
         else:
             L = ca.sum1(U * U)
             f = sum(h / 6 * (L[k] + 4 * L[n + 1 + k] + L[k + 1]) for k in range(n))
-            if scaled:
-                f = f / (U_MAX ** 2 * TF_ENERGY)
-        self.nlp = {"x": v, "f": f, "g": ca.vertcat(*g)}
+        self.nlp = {"x": v, "f": f * self.objective_scale, "g": g}
         self.expr_s = time.perf_counter() - t0
-        self.ng = self.nlp["g"].shape[0]
 
     def objective_unscaled(self, f):
-        if not self.scaled:
-            return f
-        return f * TF_ENERGY if self.min_time else f * U_MAX ** 2 * TF_ENERGY
+        return f / self.objective_scale
 
     def bounds(self, q3):
         """Variable bounds (in the NLP's variables) for initial elbow angle q3."""
@@ -363,6 +366,58 @@ class Solver:
                 "iterations": int(st["iter_count"]), "status": st["return_status"],
                 "success": bool(st["success"]), "solve_s": wall, "eval_s": evals,
                 "x": sol["x"], "lam_x": sol["lam_x"], "lam_g": sol["lam_g"]}
+
+
+def check_transcription(ca, solver, dump):
+    """The NLP of this script against dcol's, value by value, from shuttle_table --nlp-dump.
+
+    dcol hands Ipopt x, f, g in physical units with scale factors; here the NLP is in the scaled
+    variables v = x * x_scale, so f~ = s_f f, g~ = g_scale g, and the Hessian of the Lagrangian
+    with sigma~ = sigma / s_f and lambda~ = lambda / g_scale is D H D (D = 1 / x_scale). With
+    `--scaling none`, every scale is 1."""
+    import numpy as np
+    tr = solver.tr
+    q3 = 2.205 if not tr.min_time else 1.9
+    xs = np.array(dump["x_scale"]) if tr.scaled else np.ones(tr.nv)
+    gs = np.array(dump["g_scale"]) if tr.scaled else np.ones(tr.ng)
+    sf = dump["objective_scale"] if tr.scaled else 1.0
+    d = {}
+
+    def worst(key, mine, theirs):
+        mine, theirs = np.asarray(mine, float), np.asarray(theirs, float)
+        d[key] = float(np.abs(mine - theirs).max() / max(np.abs(theirs).max(), 1e-300))
+
+    lbx, ubx = tr.bounds(q3)
+    fin = np.isfinite(dump["x_lower"])
+    worst("x bounds", np.array(lbx)[fin] / xs[fin], np.array(dump["x_lower"])[fin])
+    worst("x scale", np.array(tr.typ), 1 / xs)
+    lbg, ubg = tr.gbounds()
+    worst("g bounds", lbg, dump["g_lower"])
+    worst("x0", np.array(tr.linear_guess(q3)) / xs, dump["x0"])
+    v0, v1 = np.array(dump["x0"]) * xs, np.array(dump["x1"]) * xs
+    jg = solver.s.get_function("nlp_jac_g")
+    gf = solver.s.get_function("nlp_grad_f")
+    hl = solver.s.get_function("nlp_hess_l")
+    g0 = jg(v0, [])[0].full().ravel()
+    g1, j1 = [a.full() for a in jg(v1, [])]
+    f1, grad1 = [a.full().ravel() for a in gf(v1, [])]
+    worst("g at x0", g0, np.array(dump["g0"]) * gs)
+    worst("g at x1", g1.ravel(), np.array(dump["g1"]) * gs)
+    worst("f at x1", f1, [dump["f1"] * sf])
+    worst("grad f", grad1, np.array(dump["grad1"]) * sf / xs)
+    jd = np.zeros((tr.ng, tr.nv))
+    for r, c, val in dump["jac1"]:
+        jd[r, c] += val
+    worst("jacobian", j1, gs[:, None] * jd / xs[None, :])
+    lam = np.array(dump["lambda"]) / gs
+    h = hl(v1, [], dump["sigma"] / sf, lam).full()
+    h = h + np.triu(h, 1).T
+    hd = np.zeros((tr.nv, tr.nv))
+    for r, c, val in dump["hess1"]:
+        hd[r, c] += val
+    hd = hd + np.tril(hd, -1).T
+    worst("hessian", h, hd / xs[:, None] / xs[None, :])
+    return d
 
 
 # ---------------------------------------------------------------------------------------------

@@ -1,20 +1,28 @@
 # The shuttle-arm-satellite manoeuvre in minimum time (specs/shuttle_arm.md), q3(0) = 1.9 rad, the
-# bay-wall constraint on, reached from nothing better than the linear guess by continuation:
-#   energy: minimum energy at the fixed tf = 100 s from the linear guess;
-#   time:   minimum time from the energy solution (its values only: the costates of a minimum-
-#           energy problem mislead a minimum-time one), with grid refinement.
+# bay-wall constraint on, from nothing better than the linear guess. The route, by continuation:
+#   energy, free space: minimum energy at tf = 100 s without the wall (an easy problem);
+#   time, free space:   minimum time without the wall (about 70.6 s);
+#   time:               minimum time with the wall, from the free-space solution's values (the
+#                       satellite is lifted over the wall by the solver), then grid refinement.
+# It reaches the reconstruction's optimum near 83.8 s. The paper's route (min_time_paper_route.yaml:
+# energy at 100 s with the wall, then time) converges to another local optimum near 87.9 s.
 # The stages inherit the top-level keys (model, grid, solver) and replace those they give.
 name: shuttle_min_time
-description: shuttle arm, minimum time, q3(0) = 1.9, bay wall on, via minimum energy
+description: shuttle arm, minimum time, q3(0) = 1.9, bay wall on
 model:
   builtin: shuttle_min_time
-  parameters: {q3_initial: 1.9, wall: 1, final_time: 100, final_time_min: 10, final_time_max: 300}
+  parameters: {q3_initial: 1.9, wall: 1, final_time: 90, final_time_min: 10, final_time_max: 300}
 grid: {scheme: hermite-simpson, intervals: 23}
 continuation:
-  - name: energy
+  - name: energy-free-space
     model:
       builtin: shuttle_min_energy
-      parameters: {q3_initial: 1.9, wall: 1, final_time: 100}
+      parameters: {q3_initial: 1.9, wall: 0, final_time: 100}
+  - name: time-free-space
+    warm_start_multipliers: false
+    model:
+      builtin: shuttle_min_time
+      parameters: {wall: 0}
   - name: time
     warm_start_multipliers: false
-    refinement: {tolerance: 1e-4, max_rounds: 3}
+    refinement: {tolerance: 1e-3, max_rounds: 3, max_insert: 3}

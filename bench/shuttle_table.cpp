@@ -23,6 +23,7 @@
 #include <cstring>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "dcol/models/shuttle_problems.hpp"
@@ -40,6 +41,7 @@ struct Row {
   std::string guess;    // what the solve started from
   double q3 = 0.0;
   dcol::solution::Solution s;
+  std::vector<dcol::nlp::IterationInfo> history;  // Ipopt's iterates, for path comparisons
 };
 
 dcol::SolveOptions table_options() {
@@ -55,6 +57,19 @@ dcol::SolveOptions table_options() {
   o.verify_by_simulation = false;
   o.check_between_nodes = false;
   return o;
+}
+
+// Runs `solve` with a callback that records Ipopt's iterates into the row.
+template <class Solve>
+Row run(std::string problem, std::string mode, std::string guess, double q3, Solve&& solve) {
+  Row r{std::move(problem), std::move(mode), std::move(guess), q3, {}, {}};
+  dcol::SolveOptions o = table_options();
+  o.callback = [&r](const dcol::nlp::IterationInfo& info) {
+    r.history.push_back(info);
+    return true;
+  };
+  r.s = solve(o);
+  return r;
 }
 
 // Infinite bounds as Python's json reads them (Infinity), which strict JSON has no word for.
@@ -183,10 +198,18 @@ void print_row(const Row& r, bool json) {
     std::printf(
         "{\"problem\": \"%s\", \"mode\": \"%s\", \"q3_initial\": %.6g, \"status\": \"%s\", "
         "\"objective\": %.12g, \"iterations\": %d, \"setup_s\": %.6g, \"solve_s\": %.6g, "
-        "\"eval_s\": %.6g, \"tf\": %.12g, \"guess\": \"%s\"}\n",
+        "\"eval_s\": %.6g, \"tf\": %.12g, \"guess\": \"%s\", ",
         r.problem.c_str(), r.mode.c_str(), r.q3, dcol::nlp::to_string(s.status), s.objective,
         s.iterations, s.setup_seconds, s.wall_seconds, s.evaluation_seconds,
         s.phases.empty() ? std::nan("") : s.phases[0].tf, r.guess.c_str());
+    // Ipopt's iterates (objective, mu, restoration), so that a peer running the same NLP can see
+    // where the two runs part ways.
+    std::printf("\"history\": [");
+    for (std::size_t k = 0; k < r.history.size(); ++k) {
+      const auto& h = r.history[k];
+      std::printf("%s[%.17g, %.17g, %d]", k ? ", " : "", h.objective, h.mu, h.restoration ? 1 : 0);
+    }
+    std::printf("]}\n");
   } else {
     std::printf("| %s | %s | %s | %.9g | %d | %.1f | %.1f | %s |\n", r.problem.c_str(),
                 r.mode.c_str(), dcol::nlp::to_string(s.status), s.objective, s.iterations,
@@ -224,7 +247,6 @@ int main(int argc, char** argv) {
   }
 
   const ShuttleArm arm;
-  const dcol::SolveOptions options = table_options();
   if (!json) {
     std::printf(
         "| member | mode | status | objective | iter | setup ms | solve ms | guess |\n"
@@ -241,7 +263,8 @@ int main(int argc, char** argv) {
   // minimum-time solve below.
   dcol::solution::Solution energy_19;
   for (double q3 : dcol::models::shuttle_arm::kTable1InitialQ3) {
-    Row r{energy_name(q3), "cold", "linear", q3, dcol::solve(energy(q3), options)};
+    const Row r = run(energy_name(q3), "cold", "linear", q3,
+                      [&](const dcol::SolveOptions& o) { return dcol::solve(energy(q3), o); });
     all_ok = all_ok && r.s.succeeded();
     if (q3 == 1.9) energy_19 = r.s;
     print_row(r, json);
@@ -251,15 +274,17 @@ int main(int argc, char** argv) {
   // the same, so dcol restarts Ipopt from the raw iterate and multipliers (solve.cpp).
   dcol::solution::Solution previous;
   bool have_previous = false;
-  char guess[64];
   double previous_q3 = 0.0;
   for (double q3 : dcol::models::shuttle_arm::kTable1InitialQ3) {
+    char guess[64];
     std::snprintf(guess, sizeof guess, "neighbour q3(0)=%.3f", previous_q3);
-    Row r{energy_name(q3), "warm", have_previous ? guess : "linear (chain start)", q3,
-          have_previous ? dcol::solve(energy(q3), options, previous)
-                        : dcol::solve(energy(q3), options)};
+    const Row r = run(energy_name(q3), "warm", have_previous ? guess : "linear (chain start)", q3,
+                      [&](const dcol::SolveOptions& o) {
+                        return have_previous ? dcol::solve(energy(q3), o, previous)
+                                             : dcol::solve(energy(q3), o);
+                      });
     all_ok = all_ok && r.s.succeeded();
-    // A failed member would poison the rest of the chain; restart from the last good one.
+    // A failed member would poison the rest of the chain; go on from the last good one.
     if (r.s.succeeded()) {
       previous = r.s;
       previous_q3 = q3;
@@ -271,19 +296,19 @@ int main(int argc, char** argv) {
   // Minimum time for q3(0) = 1.9 from the cold minimum-energy solution, t_f's guess 100 s. The
   // layouts differ (t_f is a variable), and the energy problem's multipliers belong to another
   // objective: primal start only, as the continuation's objective-change stages do.
-  {
-    ShuttleProblemOptions po;
-    po.q3_initial = 1.9;
-    dcol::SolveOptions o = options;
-    o.warm_start_multipliers = false;
-    Row r{"time q3(0)=1.900", "route", "energy q3(0)=1.900 (cold)", 1.9, {}};
-    if (energy_19.succeeded()) {
-      r.s = dcol::solve(dcol::models::shuttle_min_time(arm, po), o, energy_19);
-    } else {
-      r.s.message = "the minimum-energy solve failed";
-    }
-    all_ok = all_ok && r.s.succeeded();
-    print_row(r, json);
-  }
+  ShuttleProblemOptions po;
+  po.q3_initial = 1.9;
+  Row r = run("time q3(0)=1.900", "route", "energy q3(0)=1.900 (cold)", 1.9,
+              [&](dcol::SolveOptions o) {
+                o.warm_start_multipliers = false;
+                if (!energy_19.succeeded()) {
+                  dcol::solution::Solution none;
+                  none.message = "the minimum-energy solve failed";
+                  return none;
+                }
+                return dcol::solve(dcol::models::shuttle_min_time(arm, po), o, energy_19);
+              });
+  all_ok = all_ok && r.s.succeeded();
+  print_row(r, json);
   return all_ok ? 0 : 1;
 }

@@ -7,7 +7,8 @@
 // grid (the paper's route: energy at 100 s, then time).
 //
 //   shuttle_table                     a markdown table
-//   shuttle_table --json              one JSON object per row
+//   shuttle_table --json              one JSON object per row, with Ipopt's iterates' objectives
+//                                     ("history"); --iterates adds the final x, z_L, z_U, lambda
 //   shuttle_table --dynamics-check N  N random states: x, u, dx/dt, M, b, p_cs and the wall
 //                                     distance as JSON lines, for an independent model to match
 //   shuttle_table --nlp-dump          the transcribed NLPs (minimum energy for q3(0) = 2.205,
@@ -192,7 +193,7 @@ int nlp_dump() {
   return 0;
 }
 
-void print_row(const Row& r, bool json) {
+void print_row(const Row& r, bool json, bool iterates) {
   const auto& s = r.s;
   if (json) {
     std::printf(
@@ -209,7 +210,19 @@ void print_row(const Row& r, bool json) {
       const auto& h = r.history[k];
       std::printf("%s[%.17g, %.17g, %d]", k ? ", " : "", h.objective, h.mu, h.restoration ? 1 : 0);
     }
-    std::printf("]}\n");
+    std::printf("]");
+    if (iterates) {  // the final primal-dual point, for starting a peer at dcol's optimum
+      const auto& n = s.nlp;
+      std::printf(", ");
+      print_vector("x", n.x.data(), static_cast<int>(n.x.size()));
+      print_vector("z_L", n.bound_lower_multipliers.data(),
+                   static_cast<int>(n.bound_lower_multipliers.size()));
+      print_vector("z_U", n.bound_upper_multipliers.data(),
+                   static_cast<int>(n.bound_upper_multipliers.size()));
+      print_vector("lambda", n.constraint_multipliers.data(),
+                   static_cast<int>(n.constraint_multipliers.size()), false);
+    }
+    std::printf("}\n");
   } else {
     std::printf("| %s | %s | %s | %.9g | %d | %.1f | %.1f | %s |\n", r.problem.c_str(),
                 r.mode.c_str(), dcol::nlp::to_string(s.status), s.objective, s.iterations,
@@ -227,10 +240,12 @@ std::string energy_name(double q3) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool json = false;
+  bool json = false, iterates = false;
   for (int a = 1; a < argc; ++a) {
     if (std::strcmp(argv[a], "--json") == 0) {
       json = true;
+    } else if (std::strcmp(argv[a], "--iterates") == 0) {
+      iterates = true;
     } else if (std::strcmp(argv[a], "--dynamics-check") == 0) {
       const int count = a + 1 < argc ? std::atoi(argv[a + 1]) : 20;
       if (count <= 0 || count > 100000) {
@@ -241,7 +256,7 @@ int main(int argc, char** argv) {
     } else if (std::strcmp(argv[a], "--nlp-dump") == 0) {
       return nlp_dump();
     } else {
-      std::fprintf(stderr, "usage: shuttle_table [--json] [--dynamics-check N] [--nlp-dump]\n");
+      std::fprintf(stderr, "usage: shuttle_table [--json [--iterates]] [--dynamics-check N] [--nlp-dump]\n");
       return 2;
     }
   }
@@ -267,7 +282,7 @@ int main(int argc, char** argv) {
                       [&](const dcol::SolveOptions& o) { return dcol::solve(energy(q3), o); });
     all_ok = all_ok && r.s.succeeded();
     if (q3 == 1.9) energy_19 = r.s;
-    print_row(r, json);
+    print_row(r, json, iterates);
   }
 
   // Warm: the family in Table 1's order, each member from its neighbour's solution. The layout is
@@ -290,7 +305,7 @@ int main(int argc, char** argv) {
       previous_q3 = q3;
       have_previous = true;
     }
-    print_row(r, json);
+    print_row(r, json, iterates);
   }
 
   // Minimum time for q3(0) = 1.9 from the cold minimum-energy solution, t_f's guess 100 s. The
@@ -309,6 +324,6 @@ int main(int argc, char** argv) {
                 return dcol::solve(dcol::models::shuttle_min_time(arm, po), o, energy_19);
               });
   all_ok = all_ok && r.s.succeeded();
-  print_row(r, json);
+  print_row(r, json, iterates);
   return all_ok ? 0 : 1;
 }

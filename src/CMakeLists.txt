@@ -31,6 +31,7 @@ add_library(dcol SHARED
   ocp/evaluator.cpp
   solution/writers.cpp
   io/json_writer.cpp
+  io/edit_distance.cpp
   solve.cpp
   continuation.cpp
   refine/error_estimates.cpp

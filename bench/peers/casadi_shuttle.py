@@ -2,25 +2,26 @@
 """Side-by-side comparison of dcol and CasADi on the shuttle problems (specs/shuttle_arm.md).
 
 The model is stated here from the spec alone, not through dcol: the kinetic energy of the five
-bodies (shuttle cuboid, three cylinders, sphere) in the inertial frame, with the shuttle's position
-eliminated through the fixed system centre of mass (zero linear momentum makes the shuttle's
-translation a cyclic coordinate with zero momentum, so Routh's reduction is just that
-substitution). M(phi, q) is the Hessian of T in the velocities and b follows from Lagrange's
-equations; joint torques do work u . q_dot, so they enter as [0; u].
+bodies (shuttle cuboid, three cylinders, sphere) with the shuttle's position eliminated through the
+fixed system centre of mass (zero linear momentum makes the shuttle's translation a cyclic
+coordinate with zero momentum, so Routh's reduction is just that substitution). M(phi, q) is the
+Hessian of T in the velocities and b follows from Lagrange's equations; joint torques do work
+u . q_dot, so they enter as [0; u]. The script checks the model against the spec's closed-form
+p_cs(q), against its own physics (M symmetric positive definite, dT/dt = u . q_dot), and against
+dcol's dynamics at random states (shuttle_table --dynamics-check).
 
 The transcription is dcol's: separated Hermite-Simpson on 23 uniform intervals, variables node by
 node with each midpoint after its node, defects interval by interval (Simpson rows, then
 interpolation rows), the wall constraint at every node and then every midpoint, end states as
 fixed bounds, dcol's default guess (states linear between the fixed end values, controls 0).
-dcol hands Ipopt user scaling (states by the typical sizes set in shuttle_problems.cpp, torques by
-their bound, defects like their states, energy by u_max^2 t_f, time by its guess); CasADi's Ipopt
-interface has no per-variable scaling, so the NLP is stated in the scaled variables, which is what
-Ipopt sees inside dcol, and Ipopt's own scaling is switched off. `--scaling none` states it in
-physical units with Ipopt's default gradient-based scaling instead (what a first CasADi
-formulation would do), to show how much the scaling matters.
+dcol hands Ipopt user scaling; CasADi's Ipopt interface passes no per-variable scaling, so the
+NLP is stated in dcol's scaled variables (the factors read from shuttle_table --nlp-dump), which is
+what Ipopt sees inside dcol, with Ipopt's own scaling off. The same dump checks the two NLPs value
+by value (bounds, guess, f, g, Jacobian, Hessian of the Lagrangian). `--scaling none` states the NLP
+in physical units with Ipopt's default gradient-based scaling instead (a first CasADi attempt).
 
 q3(0) enters only the bounds of one variable and the guess, so one NLP serves all eleven members:
-the build is done once per solver (cold options, warm-start options, minimum time).
+one build per solver (cold options, warm-start options, minimum time).
 
 Usage: bench/peers/casadi_shuttle.py [--build build] [--form sx|map] [--scaling dcol|none]
                                      [--skip-dcol FILE] [--checks 20]
@@ -188,6 +189,9 @@ def check_model(ca, fns, shuttle_table, count):
     import numpy
     rng = random.Random(7)
     worst_pcs = 0.0
+    for _ in range(200):
+        qq = [rng.uniform(Q_LO[i], Q_HI[i]) for i in range(3)]
+        worst_pcs = max(worst_pcs, rel(list(fns["pcs"](qq).full().ravel()), closed_form_pcs(qq)))
     worst_sym, smallest = 0.0, INF
     for _ in range(50):
         xx = [rng.uniform(-0.5, 0.5) for _ in range(3)] + \
@@ -365,7 +369,8 @@ class Solver:
         return {"objective": self.tr.objective_unscaled(float(sol["f"])),
                 "iterations": int(st["iter_count"]), "status": st["return_status"],
                 "success": bool(st["success"]), "solve_s": wall, "eval_s": evals,
-                "x": sol["x"], "lam_x": sol["lam_x"], "lam_g": sol["lam_g"]}
+                "x": sol["x"], "lam_x": sol["lam_x"], "lam_g": sol["lam_g"],
+                "history": [self.tr.objective_unscaled(o) for o in st["iterations"]["obj"]]}
 
 
 def check_transcription(ca, solver, dump):
@@ -390,7 +395,6 @@ def check_transcription(ca, solver, dump):
     lbx, ubx = tr.bounds(q3)
     fin = np.isfinite(dump["x_lower"])
     worst("x bounds", np.array(lbx)[fin] / xs[fin], np.array(dump["x_lower"])[fin])
-    worst("x scale", np.array(tr.typ), 1 / xs)
     lbg, ubg = tr.gbounds()
     worst("g bounds", lbg, dump["g_lower"])
     worst("x0", np.array(tr.linear_guess(q3)) / xs, dump["x0"])
@@ -428,19 +432,30 @@ def run_dcol(build, skip):
             text = fh.read()
     else:
         exe = os.path.join(build, "bench", "shuttle_table")
-        proc = subprocess.run([exe, "--json"], text=True, stdout=subprocess.PIPE)
-        text = proc.stdout
+        # Exit code 1 only says that some solve failed; the rows say which.
+        text = subprocess.run([exe, "--json"], text=True, stdout=subprocess.PIPE).stdout
     return [json.loads(line) for line in text.splitlines() if line.strip()]
 
 
+def same_path(d_hist, c_obj):
+    """How many leading iterates have the same objective in both runs (1e-6 relative): the two
+    Ipopt builds differ (dcol links the system's, CasADi bundles its own), so rounding alone
+    separates them eventually; this says when."""
+    k = 0
+    for dh, co in zip(d_hist, c_obj):
+        if abs(dh[0] - co) > 1e-6 * max(1.0, abs(dh[0])):
+            break
+        k += 1
+    return k
+
+
 def note(d, c):
-    dok = d["status"] in ("solved", "solved (acceptable)") or d["status"].startswith("solved")
-    if dok and c["success"]:
+    if d["status"].startswith("solved") and c["success"]:
         r = abs(d["objective"] - c["objective"]) / abs(d["objective"])
         if r <= 1e-6:
             return r, "same optimum"
         lower = "dcol" if d["objective"] < c["objective"] else "CasADi"
-        return r, "different local optima (%s lower by %.2f %%)" % (lower, 100 * r)
+        return r, "different local optima (%s's lower)" % lower
     if not c["success"]:
         return float("nan"), "CasADi: %s" % c["status"]
     return float("nan"), "dcol: %s" % d["status"]
@@ -458,78 +473,85 @@ def main():
     ap.add_argument("--checks", type=int, default=20, help="random states for the model check")
     ap.add_argument("--skip-dcol", help="read shuttle_table --json output from this file")
     args = ap.parse_args()
-    shuttle_table = os.path.join(args.build, "bench", "shuttle_table")
-    scaled = args.scaling == "dcol"
     t_start = time.perf_counter()
+    shuttle_table = os.path.join(args.build, "bench", "shuttle_table")
+    dumps = [json.loads(line) for line in subprocess.check_output(
+        [shuttle_table, "--nlp-dump"], text=True).splitlines()]
+    scaled = args.scaling == "dcol"
 
     t0 = time.perf_counter()
     fns = model(ca)
-    model_s = time.perf_counter() - t0
-    print("CasADi model (SX, kinetic energy + Lagrange): %.2f s; f has %d SX instructions." % (
-        model_s, fns["f"].n_instructions()))
+    print("CasADi model (SX; kinetic energy, Lagrange's equations, M solved symbolically): %.2f s;"
+          " f(x, u) has %d SX instructions." % (time.perf_counter() - t0, fns["f"].n_instructions()))
     check_model(ca, fns, shuttle_table, args.checks)
 
     dcol_rows = run_dcol(args.build, args.skip_dcol)
 
-    energy = Transcription(ca, fns, False, args.form, scaled)
+    energy = Transcription(ca, fns, False, args.form, dumps[0] if scaled else None)
     cold = Solver(ca, energy, False, args.form)
     warm = Solver(ca, energy, True, args.form)
-    timeopt = Transcription(ca, fns, True, args.form, scaled)
+    timeopt = Transcription(ca, fns, True, args.form, dumps[1] if scaled else None)
     tsolver = Solver(ca, timeopt, False, args.form)
-    print("CasADi builds (%s, scaling %s; expression + nlpsol with exact Hessian): energy %.2f s "
-          "(the warm-start solver, same NLP with other options, %.2f s), time %.2f s; %d variables, "
-          "%d constraints." % (args.form, args.scaling, cold.build_s, warm.build_s,
-                               tsolver.build_s, energy.nv, energy.ng))
+    print("CasADi builds (%s, scaling %s; expression graph + nlpsol with the exact Hessian): "
+          "energy %.1f s (again %.1f s for the warm-start solver: same NLP, other options), "
+          "time %.1f s; %d variables, %d constraints (time: %d variables)." % (
+              args.form, args.scaling, cold.build_s, warm.build_s, tsolver.build_s, energy.nv,
+              energy.ng, timeopt.nv))
+    for name, solver, dump in (("energy q3(0)=2.205", cold, dumps[0]),
+                               ("time q3(0)=1.9", tsolver, dumps[1])):
+        d = check_transcription(ca, solver, dump)
+        print("NLP against dcol's (%s; max relative difference): %s." % (
+            name, ", ".join("%s %.1e" % kv for kv in d.items())))
     print()
+    sys.stdout.flush()
 
-    rows = []
     cas = {}
     for q3 in TABLE1_Q3:
         cas[("cold", q3)] = (cold.solve(q3, energy.linear_guess(q3)), cold.build_s)
     prev = None
     for q3 in TABLE1_Q3:
-        if prev is None:
-            r = cold.solve(q3, energy.linear_guess(q3))
-            b = cold.build_s
+        if prev is None:  # the chain starts from the linear guess, as dcol's does
+            cas[("warm", q3)] = (cold.solve(q3, energy.linear_guess(q3)), cold.build_s)
         else:
-            r = warm.solve(q3, prev["x"], prev["lam_x"], prev["lam_g"])
-            b = warm.build_s
-        if r["success"]:
-            prev = r
-        cas[("warm", q3)] = (r, b)
-    e19 = cas[("cold", 1.9)][0]
-    x0 = [1.0 if scaled else TF_ENERGY] + list(e19["x"].full().ravel())
+            cas[("warm", q3)] = (warm.solve(q3, prev["x"], prev["lam_x"], prev["lam_g"]),
+                                 warm.build_s)
+        if cas[("warm", q3)][0]["success"]:
+            prev = cas[("warm", q3)][0]
+    # Minimum time from the cold energy solution of q3(0) = 1.9, t_f = 100 s, primal only.
+    physical = [a * t for a, t in zip(cas[("cold", 1.9)][0]["x"].full().ravel(), energy.typ)]
+    x0 = [a / t for a, t in zip([TF_ENERGY] + physical, timeopt.typ)]
     cas[("route", 1.9)] = (tsolver.solve(1.9, x0), tsolver.build_s)
 
-    print("| problem | mode | J dcol | J CasADi | rel diff | iter dcol | iter CasADi | "
-          "dcol ms total / solve | CasADi ms total / solve | ratio total | ratio solve | "
-          "ms/iter dcol / CasADi | notes |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    print("| problem | mode | J dcol | J CasADi | rel diff | iter dcol | iter CasADi | same "
+          "path for | dcol ms total / solve | CasADi ms total / solve | ratio total | "
+          "ratio solve | ms/iter dcol / CasADi | notes |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     sums = {"d_tot": 0.0, "c_solve": 0.0, "d_iter": 0, "c_iter": 0, "d_solve": 0.0}
     for d in dcol_rows:
-        key = (d["mode"], round(d["q3_initial"], 3))
-        c, build_s = cas[key]
+        c, build_s = cas[(d["mode"], round(d["q3_initial"], 3))]
         r, text = note(d, c)
         d_tot = d["setup_s"] + d["solve_s"]
         c_tot = build_s + c["solve_s"]
-        for k, v in (("d_tot", d_tot), ("c_solve", c["solve_s"]), ("d_iter", d["iterations"]),
-                     ("c_iter", c["iterations"]), ("d_solve", d["solve_s"])):
-            sums[k] += v
-        print("| %s | %s | %.9g | %.9g | %.1e | %d | %d | %.0f / %.0f | %.0f / %.0f | %.3f | "
-              "%.2f | %.2f / %.2f | %s |" % (
+        sums["d_tot"] += d_tot
+        sums["d_solve"] += d["solve_s"]
+        sums["c_solve"] += c["solve_s"]
+        sums["d_iter"] += d["iterations"]
+        sums["c_iter"] += c["iterations"]
+        print("| %s | %s | %.9g | %.9g | %.1e | %d | %d | %d | %.0f / %.0f | %.0f / %.0f | %.3f | "
+              "%.3f | %.2f / %.1f | %s |" % (
                   d["problem"], d["mode"], d["objective"], c["objective"], r, d["iterations"],
-                  c["iterations"], 1e3 * d_tot, 1e3 * d["solve_s"], 1e3 * c_tot, 1e3 * c["solve_s"],
-                  d_tot / c_tot, d["solve_s"] / c["solve_s"],
-                  1e3 * d["solve_s"] / max(d["iterations"], 1),
+                  c["iterations"], same_path(d["history"], c["history"]), 1e3 * d_tot,
+                  1e3 * d["solve_s"], 1e3 * c_tot, 1e3 * c["solve_s"], d_tot / c_tot,
+                  d["solve_s"] / c["solve_s"], 1e3 * d["solve_s"] / max(d["iterations"], 1),
                   1e3 * c["solve_s"] / max(c["iterations"], 1), text))
         sys.stdout.flush()
-    c_all = cold.build_s + warm.build_s + tsolver.build_s + sums["c_solve"]
+    builds = cold.build_s + warm.build_s + tsolver.build_s
     print()
-    print("All 23 solves: dcol %.1f s (set-up included); CasADi %.1f s (three builds %.1f s + "
-          "solves %.1f s). Mean time per iteration: dcol %.2f ms, CasADi %.2f ms. Script wall time "
-          "%.0f s." % (sums["d_tot"], c_all, c_all - sums["c_solve"], sums["c_solve"],
-                       1e3 * sums["d_solve"] / sums["d_iter"], 1e3 * sums["c_solve"] / sums["c_iter"],
-                       time.perf_counter() - t_start))
+    print("All %d solves: dcol %.1f s (set-up included); CasADi %.1f s (three builds %.1f s + "
+          "solves %.1f s). Mean time per iteration: dcol %.2f ms, CasADi %.1f ms. Script wall "
+          "time %.0f s." % (len(dcol_rows), sums["d_tot"], builds + sums["c_solve"], builds,
+                            sums["c_solve"], 1e3 * sums["d_solve"] / sums["d_iter"],
+                            1e3 * sums["c_solve"] / sums["c_iter"], time.perf_counter() - t_start))
 
 
 if __name__ == "__main__":

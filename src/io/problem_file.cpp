@@ -2,6 +2,7 @@
 // keys are checked against the keys that level accepts, every value's type and shape against what
 // the key needs, and every error is thrown at the position of the node at fault (the parent's for
 // a missing key). yaml-cpp stays in this file; the rest of dcol sees ocp::Problem and options.
+#include "dcol/io/edit_distance.hpp"
 #include "dcol/io/problem_file.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -111,24 +112,6 @@ const std::vector<std::string> kSchemeNames = {"trapezoidal", "hermite-simpson",
 
 // ---- Names and suggestions ------------------------------------------------------------------
 
-int edit_distance(const std::string& a, const std::string& b) {
-  const std::size_t n = a.size(), m = b.size();
-  std::vector<int> prev2(m + 1), prev(m + 1), row(m + 1);
-  for (std::size_t j = 0; j <= m; ++j) prev[j] = static_cast<int>(j);
-  for (std::size_t i = 1; i <= n; ++i) {
-    row[0] = static_cast<int>(i);
-    for (std::size_t j = 1; j <= m; ++j) {
-      const int cost = a[i - 1] == b[j - 1] ? 0 : 1;
-      row[j] = std::min({prev[j] + 1, row[j - 1] + 1, prev[j - 1] + cost});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
-        row[j] = std::min(row[j], prev2[j - 2] + 1);
-      }
-    }
-    prev2.swap(prev);
-    prev.swap(row);
-  }
-  return prev[m];
-}
 
 std::string folded(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));

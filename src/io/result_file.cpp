@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "../internal/yaml_file.hpp"
 #include "dcol/core/error.hpp"
 #include "dcol/solution/writers.hpp"
 
@@ -103,15 +104,7 @@ std::string text(const std::string& path, const YAML::Node& n, const char* what)
 }  // namespace
 
 ResultSummary read_result_summary(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw InputError(path + ": cannot open the result file");
-  } catch (const YAML::ParserException& e) {
-    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ":" +
-                     std::to_string(e.mark.column + 1) + ": " + e.msg);
-  }
+  YAML::Node root = internal::load_yaml_file(path, "result file");
   if (!root.IsMap()) fail(path, root, "expected a JSON object");
   ResultSummary s;
   try {

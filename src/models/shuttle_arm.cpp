@@ -9,6 +9,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "../internal/yaml_file.hpp"
 #include "dcol/core/error.hpp"
 #include "dcol/multibody/spatial/inertia.hpp"
 
@@ -151,14 +152,7 @@ class Reader {
 }  // namespace
 
 ShuttleArmParameters load_shuttle_arm_parameters(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw InputError(path + ": cannot open the shuttle-arm parameter file");
-  } catch (const YAML::ParserException& e) {
-    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
+  YAML::Node root = internal::load_yaml_file(path, "shuttle-arm parameter file");
   const Reader r(path);
   r.check_map(
       root, "",

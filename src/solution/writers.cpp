@@ -7,6 +7,7 @@
 
 #include "dcol/core/error.hpp"
 #include "dcol/io/json_writer.hpp"
+#include "../internal/yaml_file.hpp"
 
 namespace dcol::solution {
 
@@ -128,15 +129,7 @@ std::vector<std::string> names(const std::string& path, const YAML::Node& n) {
 }  // namespace
 
 Solution read_json(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw InputError(path + ": cannot open the result file");
-  } catch (const YAML::ParserException& e) {
-    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ":" +
-                     std::to_string(e.mark.column + 1) + ": " + e.msg);
-  }
+  YAML::Node root = internal::load_yaml_file(path, "result file");
   if (!root.IsMap()) fail(path, root, "expected a JSON object");
   Solution s;
   s.message = need(path, root, "message").as<std::string>();

@@ -279,9 +279,9 @@ class Transcription:
         g = ca.vertcat(*g)
         self.ng = g.shape[0]
         self.ng_defects = 2 * n * NX
-        if scales:
-            assert len(scales["g_scale"]) == self.ng, "dcol's NLP has other constraints"
-            g = g * ca.DM(scales["g_scale"])
+        self.g_scale = scales["g_scale"] if scales else [1.0] * self.ng
+        assert len(self.g_scale) == self.ng, "dcol's NLP has other constraints"
+        g = g * ca.DM(self.g_scale)
         if min_time:
             f = tf
         else:
@@ -433,7 +433,8 @@ def run_dcol(build, skip):
     else:
         exe = os.path.join(build, "bench", "shuttle_table")
         # Exit code 1 only says that some solve failed; the rows say which.
-        text = subprocess.run([exe, "--json"], text=True, stdout=subprocess.PIPE).stdout
+        text = subprocess.run([exe, "--json", "--iterates"], text=True,
+                              stdout=subprocess.PIPE).stdout
     return [json.loads(line) for line in text.splitlines() if line.strip()]
 
 
@@ -447,6 +448,18 @@ def same_path(d_hist, c_obj):
             break
         k += 1
     return k
+
+
+def from_dcol(tr, d):
+    """dcol's final primal-dual point in this NLP's variables. dcol's multipliers belong to the
+    physical NLP; for f~ = s_f f(D v), g~ = G g(D v) the same KKT point has lambda~ = s_f lambda / G
+    and bound multipliers s_f D (z_U - z_L) (CasADi's sign: positive at an upper bound)."""
+    sf = tr.objective_scale
+    gs = tr.g_scale
+    x = [a / t for a, t in zip(d["x"], tr.typ)]
+    lam_x = [sf * t * (zu - zl) for t, zl, zu in zip(tr.typ, d["z_L"], d["z_U"])]
+    lam_g = [sf * l / g for l, g in zip(d["lambda"], gs)]
+    return x, lam_x, lam_g
 
 
 def note(d, c):
@@ -526,10 +539,26 @@ def main():
           "path for | dcol ms total / solve | CasADi ms total / solve | ratio total | "
           "ratio solve | ms/iter dcol / CasADi | notes |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
-    sums = {"d_tot": 0.0, "c_solve": 0.0, "d_iter": 0, "c_iter": 0, "d_solve": 0.0}
+    tsolver_warm = None
+    sums = {"d_tot": 0.0, "c_solve": 0.0, "d_iter": 0, "c_iter": 0, "d_solve": 0.0,
+            "d_eval": 0.0, "c_eval": 0.0}
     for d in dcol_rows:
-        c, build_s = cas[(d["mode"], round(d["q3_initial"], 3))]
+        key = (d["mode"], round(d["q3_initial"], 3))
+        c, build_s = cas[key]
         r, text = note(d, c)
+        if text != "same optimum" and d["status"].startswith("solved") and "x" in d:
+            # Is dcol's point a solution of this NLP for CasADi's Ipopt too? Restart there with
+            # its multipliers: a KKT point of the same NLP is accepted within a few iterations.
+            if key[0] == "route":
+                if tsolver_warm is None:
+                    tsolver_warm = Solver(ca, timeopt, True, args.form)
+                solver, tr = tsolver_warm, timeopt
+            else:
+                solver, tr = warm, energy
+            x, lam_x, lam_g = from_dcol(tr, d)
+            e = solver.solve(key[1], x, lam_x, lam_g)
+            text += "; CasADi from dcol's optimum: %s, J %.9g in %d iterations" % (
+                "converged" if e["success"] else e["status"], e["objective"], e["iterations"])
         d_tot = d["setup_s"] + d["solve_s"]
         c_tot = build_s + c["solve_s"]
         sums["d_tot"] += d_tot
@@ -537,6 +566,8 @@ def main():
         sums["c_solve"] += c["solve_s"]
         sums["d_iter"] += d["iterations"]
         sums["c_iter"] += c["iterations"]
+        sums["d_eval"] += d["eval_s"]
+        sums["c_eval"] += c["eval_s"]
         print("| %s | %s | %.9g | %.9g | %.1e | %d | %d | %d | %.0f / %.0f | %.0f / %.0f | %.3f | "
               "%.3f | %.2f / %.1f | %s |" % (
                   d["problem"], d["mode"], d["objective"], c["objective"], r, d["iterations"],
@@ -548,10 +579,12 @@ def main():
     builds = cold.build_s + warm.build_s + tsolver.build_s
     print()
     print("All %d solves: dcol %.1f s (set-up included); CasADi %.1f s (three builds %.1f s + "
-          "solves %.1f s). Mean time per iteration: dcol %.2f ms, CasADi %.1f ms. Script wall "
-          "time %.0f s." % (len(dcol_rows), sums["d_tot"], builds + sums["c_solve"], builds,
-                            sums["c_solve"], 1e3 * sums["d_solve"] / sums["d_iter"],
-                            1e3 * sums["c_solve"] / sums["c_iter"], time.perf_counter() - t_start))
+          "solves %.1f s). Mean time per iteration: dcol %.2f ms (%.0f %% in evaluations), "
+          "CasADi %.1f ms (%.0f %% in evaluations). Script wall time %.0f s." % (
+              len(dcol_rows), sums["d_tot"], builds + sums["c_solve"], builds, sums["c_solve"],
+              1e3 * sums["d_solve"] / sums["d_iter"], 100 * sums["d_eval"] / sums["d_solve"],
+              1e3 * sums["c_solve"] / sums["c_iter"], 100 * sums["c_eval"] / sums["c_solve"],
+              time.perf_counter() - t_start))
 
 
 if __name__ == "__main__":

@@ -3,6 +3,13 @@
 //
 // Used for Hessians of weighted sums of a function's outputs. The same conventions as Dual<N>:
 // implicit construction from double, unqualified math calls, comparisons on values.
+//
+// Active prefix: `n` counts the leading directions that may be nonzero; directions n..N-1 (the
+// gradient's tail and the packed Hessian from n(n+1)/2 on) are kept exactly zero, and arithmetic
+// runs over the active prefix only. Seeding the inputs a computation meets first in the lowest
+// directions (the engine seeds inputs in their order) makes early intermediate quantities, which
+// depend on few inputs, cheap: the shuttle's mass matrix, a function of the joint angles alone,
+// is carried with 5 of its 14 directions.
 #pragma once
 
 #include <array>
@@ -20,34 +27,45 @@ template <int N>
 struct Dual2 {
   static constexpr int kPacked = packed_size(N);
   double v = 0.0;
+  int n = 0;  // active directions: [0, n)
   std::array<double, N> g{};
   std::array<double, kPacked> h{};
 
   Dual2() = default;
   Dual2(double value) : v(value) {}  // NOLINT: implicit on purpose, constants mix freely
-  Dual2(double value, int seed) : v(value) { g[seed] = 1.0; }
+  Dual2(double value, int seed) : v(value), n(seed + 1) { g[seed] = 1.0; }
+
+  // Marks direction `seed` as active (after setting g[seed] directly).
+  void activate(int seed) { n = n > seed + 1 ? n : seed + 1; }
 
   Dual2& operator+=(const Dual2& b) {
     v += b.v;
-    for (int i = 0; i < N; ++i) g[i] += b.g[i];
-    for (int k = 0; k < kPacked; ++k) h[k] += b.h[k];
+    for (int i = 0; i < b.n; ++i) g[i] += b.g[i];
+    const int pb = packed_size(b.n);
+    for (int k = 0; k < pb; ++k) h[k] += b.h[k];
+    if (b.n > n) n = b.n;
     return *this;
   }
   Dual2& operator-=(const Dual2& b) {
     v -= b.v;
-    for (int i = 0; i < N; ++i) g[i] -= b.g[i];
-    for (int k = 0; k < kPacked; ++k) h[k] -= b.h[k];
+    for (int i = 0; i < b.n; ++i) g[i] -= b.g[i];
+    const int pb = packed_size(b.n);
+    for (int k = 0; k < pb; ++k) h[k] -= b.h[k];
+    if (b.n > n) n = b.n;
     return *this;
   }
   Dual2& operator*=(const Dual2& b) {
+    const int m = n > b.n ? n : b.n;
     int k = 0;
-    for (int i = 0; i < N; ++i) {
+    for (int i = 0; i < m; ++i) {
+      const double gi = g[i], bgi = b.g[i];
       for (int j = 0; j <= i; ++j, ++k) {
-        h[k] = h[k] * b.v + v * b.h[k] + g[i] * b.g[j] + g[j] * b.g[i];
+        h[k] = h[k] * b.v + v * b.h[k] + gi * b.g[j] + g[j] * bgi;
       }
     }
-    for (int i = 0; i < N; ++i) g[i] = g[i] * b.v + v * b.g[i];
+    for (int i = 0; i < m; ++i) g[i] = g[i] * b.v + v * b.g[i];
     v *= b.v;
+    n = m;
     return *this;
   }
   Dual2& operator/=(const Dual2& b);
@@ -61,8 +79,9 @@ struct Dual2 {
   }
   Dual2& operator*=(double b) {
     v *= b;
-    for (int i = 0; i < N; ++i) g[i] *= b;
-    for (int k = 0; k < kPacked; ++k) h[k] *= b;
+    for (int i = 0; i < n; ++i) g[i] *= b;
+    const int p = packed_size(n);
+    for (int k = 0; k < p; ++k) h[k] *= b;
     return *this;
   }
   Dual2& operator/=(double b) { return *this *= (1.0 / b); }
@@ -72,10 +91,12 @@ struct Dual2 {
 template <int N>
 inline Dual2<N> chain(const Dual2<N>& a, double f, double df, double ddf) {
   Dual2<N> r(f);
-  for (int i = 0; i < N; ++i) r.g[i] = df * a.g[i];
+  r.n = a.n;
+  for (int i = 0; i < a.n; ++i) r.g[i] = df * a.g[i];
   int k = 0;
-  for (int i = 0; i < N; ++i) {
-    for (int j = 0; j <= i; ++j, ++k) r.h[k] = df * a.h[k] + ddf * a.g[i] * a.g[j];
+  for (int i = 0; i < a.n; ++i) {
+    const double gi = ddf * a.g[i];
+    for (int j = 0; j <= i; ++j, ++k) r.h[k] = df * a.h[k] + gi * a.g[j];
   }
   return r;
 }
@@ -263,7 +284,7 @@ inline Dual2<N> pow(const Dual2<N>& a, double b) {
 template <int N>
 inline Dual2<N> pow(const Dual2<N>& a, const Dual2<N>& b) {
   bool constant_exponent = true;
-  for (int i = 0; i < N; ++i) constant_exponent = constant_exponent && b.g[i] == 0.0;
+  for (int i = 0; i < b.n; ++i) constant_exponent = constant_exponent && b.g[i] == 0.0;
   if (constant_exponent) return pow(a, b.v);
   return exp(b * log(a));
 }
@@ -283,9 +304,10 @@ inline Dual2<N> atan2(const Dual2<N>& y, const Dual2<N>& x) {
   const double ayy = -axx;
   const double axy = (y.v * y.v - x.v * x.v) / (r2 * r2);
   Dual2<N> r(std::atan2(y.v, x.v));
-  for (int i = 0; i < N; ++i) r.g[i] = ax * x.g[i] + ay * y.g[i];
+  r.n = x.n > y.n ? x.n : y.n;
+  for (int i = 0; i < r.n; ++i) r.g[i] = ax * x.g[i] + ay * y.g[i];
   int k = 0;
-  for (int i = 0; i < N; ++i) {
+  for (int i = 0; i < r.n; ++i) {
     for (int j = 0; j <= i; ++j, ++k) {
       r.h[k] = ax * x.h[k] + ay * y.h[k] + axx * x.g[i] * x.g[j] + ayy * y.g[i] * y.g[j] +
                axy * (x.g[i] * y.g[j] + y.g[i] * x.g[j]);

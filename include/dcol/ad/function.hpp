@@ -382,7 +382,9 @@ class AdFunction final : public FunctionImpl {
         const int c = part == 0 ? pass.first_chunk : pass.second_chunk;
         if (c < 0) continue;
         for (int s = 0; s < hess_chunk_ && c * hess_chunk_ + s < count; ++s) {
-          buffers.in[hess_inputs_[c * hess_chunk_ + s]].g[part * hess_chunk_ + s] = 1.0;
+          auto& input = buffers.in[hess_inputs_[c * hess_chunk_ + s]];
+          input.g[part * hess_chunk_ + s] = 1.0;
+          input.activate(part * hess_chunk_ + s);
         }
       }
       std::fill(buffers.out.begin(), buffers.out.end(), Dual2<C>());

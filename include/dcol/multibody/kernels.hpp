@@ -90,36 +90,41 @@ inline void add_scaled(ad::Dual<N>& r, double s, const ad::Dual<N>& a) {
 
 // The same for second-order duals: Hessian first, then gradient, then value. The Hessian update
 // h += sign (a.v b.h + b.v a.h + a.g b.g^T + b.g a.g^T) runs row by row of the packed lower
-// triangle with compile-time row lengths, so that each row is one straight vector loop.
-template <bool kAccumulate, int N, int I>
-struct Dual2HessianRows {
-  static void run(double* h, const double* ah, const double* bh, double av, double bv,
-                  const double* ag, const double* bg, double sign) {
-    constexpr int kBase = I * (I + 1) / 2;
-    const double ai = sign * ag[I], bi = sign * bg[I];
-    for (int j = 0; j <= I; ++j) {
-      const double d = av * bh[kBase + j] + bv * ah[kBase + j] + ai * bg[j] + bi * ag[j];
-      h[kBase + j] = kAccumulate ? h[kBase + j] + d : d;
-    }
-    Dual2HessianRows<kAccumulate, N, I + 1>::run(h, ah, bh, av, bv, ag, bg, sign);
-  }
-};
-template <bool kAccumulate, int N>
-struct Dual2HessianRows<kAccumulate, N, N> {
-  static void run(double*, const double*, const double*, double, double, const double*,
-                  const double*, double) {}
-};
+// triangle over the operands' active directions (ad/dual2.hpp); a result with fewer active
+// directions than r had clears r's tail, so that inactive directions stay zero.
+template <int N>
+inline void clear_tail(ad::Dual2<N>& r, int m) {
+  if (r.n <= m) return;
+  for (int i = m; i < r.n; ++i) r.g[i] = 0.0;
+  const int from = ad::packed_size(m), to = ad::packed_size(r.n);
+  for (int k = from; k < to; ++k) r.h[k] = 0.0;
+}
 
 template <bool kAccumulate, int kSign, int N>
 inline void dual2_product(ad::Dual2<N>& r, const ad::Dual2<N>& a, const ad::Dual2<N>& b) {
   const double av = kSign * a.v, bv = kSign * b.v;
-  Dual2HessianRows<kAccumulate, N, 0>::run(r.h.data(), a.h.data(), b.h.data(), av, bv, a.g.data(),
-                                           b.g.data(), kSign);
-  for (int i = 0; i < N; ++i) {
+  const int ab = a.n > b.n ? a.n : b.n;
+  const int m = kAccumulate && r.n > ab ? r.n : ab;
+  double* h = r.h.data();
+  const double* ah = a.h.data();
+  const double* bh = b.h.data();
+  // Rows beyond ab receive nothing from the product (a and b vanish there).
+  int base = 0;
+  for (int i = 0; i < ab; ++i) {
+    const double ai = kSign * a.g[i], bi = kSign * b.g[i];
+    for (int j = 0; j <= i; ++j) {
+      const double d = av * bh[base + j] + bv * ah[base + j] + ai * b.g[j] + bi * a.g[j];
+      h[base + j] = kAccumulate ? h[base + j] + d : d;
+    }
+    base += i + 1;
+  }
+  for (int i = 0; i < ab; ++i) {
     const double d = av * b.g[i] + bv * a.g[i];
     r.g[i] = kAccumulate ? r.g[i] + d : d;
   }
   r.v = kAccumulate ? r.v + av * b.v : av * b.v;
+  if (!kAccumulate) clear_tail(r, m);
+  r.n = m;
 }
 template <int N>
 inline void mul_to(ad::Dual2<N>& r, const ad::Dual2<N>& a, const ad::Dual2<N>& b) {
@@ -135,15 +140,20 @@ inline void sub_mul(ad::Dual2<N>& r, const ad::Dual2<N>& a, const ad::Dual2<N>& 
 }
 template <int N>
 inline void scale_to(ad::Dual2<N>& r, double s, const ad::Dual2<N>& a) {
-  for (int k = 0; k < ad::Dual2<N>::kPacked; ++k) r.h[k] = s * a.h[k];
-  for (int i = 0; i < N; ++i) r.g[i] = s * a.g[i];
+  const int m = a.n, p = ad::packed_size(m);
+  for (int k = 0; k < p; ++k) r.h[k] = s * a.h[k];
+  for (int i = 0; i < m; ++i) r.g[i] = s * a.g[i];
   r.v = s * a.v;
+  clear_tail(r, m);
+  r.n = m;
 }
 template <int N>
 inline void add_scaled(ad::Dual2<N>& r, double s, const ad::Dual2<N>& a) {
-  for (int k = 0; k < ad::Dual2<N>::kPacked; ++k) r.h[k] += s * a.h[k];
-  for (int i = 0; i < N; ++i) r.g[i] += s * a.g[i];
+  const int p = ad::packed_size(a.n);
+  for (int k = 0; k < p; ++k) r.h[k] += s * a.h[k];
+  for (int i = 0; i < a.n; ++i) r.g[i] += s * a.g[i];
   r.v += s * a.v;
+  if (a.n > r.n) r.n = a.n;
 }
 
 template <class T>

@@ -193,6 +193,19 @@ int solve_command(const SolveArgs& args, std::ostream& out, std::ostream& err) {
           out << " [" << format_number(from, 4) << ", " << format_number(to, 4) << "]";
         }
         out << "\n";
+        for (std::size_t k = 0; k < a.intervals.size(); ++k) {
+          out << "      controls there (mean, range):";
+          for (std::size_t i = 0; i < a.controls[k].size(); ++i) {
+            const Eigen::Vector3d& c = a.controls[k][i];
+            out << " "
+                << (i < solution.phases.front().control_names.size()
+                        ? solution.phases.front().control_names[i]
+                        : std::string("u"))
+                << " " << format_number(c[0], 4) << " [" << format_number(c[1], 4) << ", "
+                << format_number(c[2], 4) << "]";
+          }
+          out << "\n";
+        }
       }
       if (!ph.control_at_bound.empty()) {
         out << "    share of time at a bound:";

@@ -1,8 +1,8 @@
 // A summary of a solved trajectory for people: per phase, the mesh size, where each path
 // constraint is active (the contiguous time intervals where it lies within `active_tolerance` of
 // a bound, sampled densely), the share of time each control spends at a bound (within
-// `bound_tolerance` of the bound's size), each state's value at tf and largest magnitude, the
-// Hamiltonian's mean and spread, and the simulation check.
+// `bound_tolerance` of the bound's size), the controls along each active interval, each state's
+// value at tf and largest magnitude, and the Hamiltonian's mean and spread.
 #pragma once
 
 #include <string>
@@ -28,6 +28,8 @@ struct PhaseReport {
   struct Active {
     std::string constraint;
     std::vector<std::pair<double, double>> intervals;
+    // Per interval, per control: the control's mean, smallest and largest value on it.
+    std::vector<std::vector<Eigen::Vector3d>> controls;
   };
   std::vector<Active> active;
   std::vector<std::pair<std::string, double>> control_at_bound;  // share of [t0, tf] in [0, 1]

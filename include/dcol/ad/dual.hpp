@@ -17,7 +17,7 @@ namespace dcol::ad {
 template <int N>
 struct Dual {
   double v = 0.0;
-  std::array<double, N> d{};
+  alignas(32) std::array<double, N> d{};
 
   Dual() = default;
   Dual(double value) : v(value) {}  // NOLINT: implicit on purpose, constants mix freely

@@ -253,6 +253,7 @@ class AdFunction final : public FunctionImpl {
     std::vector<Dependencies> output_deps(m);
     std::vector<Dependencies> hessian_rows(n);
     std::vector<Tracer> in(n), out(m);
+    std::vector<long> input_uses(n, 0);
     int traced = 0;
     std::string failure;
     for (int trial = 0; trial < 8 && traced < 3; ++trial) {
@@ -267,7 +268,10 @@ class AdFunction final : public FunctionImpl {
       }
       ++traced;
       for (int i = 0; i < m; ++i) output_deps[i] |= out[i].deps;
-      for (int i = 0; i < n; ++i) hessian_rows[i] |= recorder.rows()[i];
+      for (int i = 0; i < n; ++i) {
+        hessian_rows[i] |= recorder.rows()[i];
+        input_uses[i] += recorder.uses()[i];
+      }
     }
     if (traced == 0) {
       throw InputError("function '" + name_ + "' threw at every point where its sparsity was " +
@@ -283,6 +287,7 @@ class AdFunction final : public FunctionImpl {
         if (hessian_rows[i][j]) hessian_pattern_.push_back({i, j});
       }
     }
+    hessian_input_uses_ = std::move(input_uses);
   }
 
   void plan_jacobian() {
@@ -304,16 +309,21 @@ class AdFunction final : public FunctionImpl {
 
   // Hessian inputs are seeded all at once when they fit one second-order dual; otherwise in
   // passes over pairs of half-capacity chunks, each pass giving the blocks between its two chunks.
+  // Inputs that take part in the most nonlinear operations get the first directions: a
+  // second-order dual only works on the prefix of directions its value depends on, so the many
+  // operations on those inputs alone stay cheap (the shuttle's mass matrix depends on the joint
+  // angles only).
   void plan_hessian() {
     std::vector<bool> used(num_inputs_, false);
     for (const auto& e : hessian_pattern_) used[e.row] = used[e.col] = true;
-    std::vector<int> slot(num_inputs_, -1);
     for (int j = 0; j < num_inputs_; ++j) {
-      if (used[j]) {
-        slot[j] = static_cast<int>(hess_inputs_.size());
-        hess_inputs_.push_back(j);
-      }
+      if (used[j]) hess_inputs_.push_back(j);
     }
+    std::stable_sort(hess_inputs_.begin(), hess_inputs_.end(), [&](int a, int b) {
+      return hessian_input_uses_[a] > hessian_input_uses_[b];
+    });
+    std::vector<int> slot(num_inputs_, -1);
+    for (int k = 0; k < static_cast<int>(hess_inputs_.size()); ++k) slot[hess_inputs_[k]] = k;
     const int count = static_cast<int>(hess_inputs_.size());
     if (count == 0) return;
     hess_capacity_ = capacity_of(count);
@@ -412,7 +422,8 @@ class AdFunction final : public FunctionImpl {
   std::vector<int> jac_columns_;
   int jac_capacity_ = 4;
   std::vector<std::vector<ChunkEntry>> jac_entries_by_chunk_;
-  std::vector<int> hess_inputs_;
+  std::vector<long> hessian_input_uses_;  // per input, from the trace
+  std::vector<int> hess_inputs_;           // in the order of their directions
   int hess_capacity_ = 4;
   int hess_chunk_ = kMaxHessianCapacity;
   std::vector<HessianPass> hess_passes_;

@@ -22,7 +22,7 @@ using Dependencies = std::bitset<kTracerMaxInputs>;
 // Collects Hessian pairs while a trace runs; one active recorder per thread.
 class HessianRecorder {
  public:
-  explicit HessianRecorder(int num_inputs) : rows_(num_inputs) {
+  explicit HessianRecorder(int num_inputs) : rows_(num_inputs), uses_(num_inputs, 0) {
     previous_ = active_;
     active_ = this;
   }
@@ -32,6 +32,9 @@ class HessianRecorder {
 
   // Symmetric: rows()[i][j] == rows()[j][i].
   const std::vector<Dependencies>& rows() const { return rows_; }
+  // Per input, the number of nonlinear operations it took part in (directly or through an
+  // intermediate value).
+  const std::vector<long>& uses() const { return uses_; }
 
   static void record(const Dependencies& a, const Dependencies& b) {
     if (active_ == nullptr || a.none() || b.none()) return;
@@ -40,11 +43,13 @@ class HessianRecorder {
     for (int i = 0; i < n; ++i) {
       if (a[i]) rows[i] |= b;
       if (b[i]) rows[i] |= a;
+      if (a[i] || b[i]) ++active_->uses_[i];
     }
   }
 
  private:
   std::vector<Dependencies> rows_;
+  std::vector<long> uses_;
   HessianRecorder* previous_ = nullptr;
   static inline thread_local HessianRecorder* active_ = nullptr;
 };

@@ -198,11 +198,14 @@ void print_row(const Row& r, bool json, bool iterates) {
   if (json) {
     std::printf(
         "{\"problem\": \"%s\", \"mode\": \"%s\", \"q3_initial\": %.6g, \"status\": \"%s\", "
-        "\"objective\": %.12g, \"iterations\": %d, \"setup_s\": %.6g, \"solve_s\": %.6g, "
-        "\"eval_s\": %.6g, \"tf\": %.12g, \"guess\": \"%s\", ",
-        r.problem.c_str(), r.mode.c_str(), r.q3, dcol::nlp::to_string(s.status), s.objective,
-        s.iterations, s.setup_seconds, s.wall_seconds, s.evaluation_seconds,
-        s.phases.empty() ? std::nan("") : s.phases[0].tf, r.guess.c_str());
+        "\"iterations\": %d, \"setup_s\": %.6g, \"solve_s\": %.6g, \"eval_s\": %.6g, "
+        "\"guess\": \"%s\", \"objective\": ",
+        r.problem.c_str(), r.mode.c_str(), r.q3, dcol::nlp::to_string(s.status), s.iterations,
+        s.setup_seconds, s.wall_seconds, s.evaluation_seconds, r.guess.c_str());
+    print_number(s.objective);
+    std::printf(", \"tf\": ");
+    print_number(s.phases.empty() ? std::nan("") : s.phases[0].tf);
+    std::printf(", ");
     // Ipopt's iterates (objective, mu, restoration), so that a peer running the same NLP can see
     // where the two runs part ways.
     std::printf("\"history\": [");

@@ -23,6 +23,14 @@ in physical units with Ipopt's default gradient-based scaling instead (a first C
 q3(0) enters only the bounds of one variable and the guess, so one NLP serves all eleven members:
 one build per solver (cold options, warm-start options, minimum time).
 
+The two Ipopts are not the same build: dcol links the system's (Debian 12: Ipopt 3.11.9, MUMPS
+5.5.1), CasADi 3.8.2 bundles Ipopt 3.14.19 with its own MUMPS. With identical NLPs and options the
+iterates agree to 1e-6 for the first iterations ("same path for" counts them) and part ways once
+rounding gets amplified, typically at the first restoration phase; on these non-convex problems
+the runs can then end in different local optima. Where they do, CasADi is restarted from dcol's
+final primal-dual point: if it accepts it within an iteration or two, dcol's result is a KKT point
+of this NLP too, and the difference is one of local optima, not of the problems.
+
 Usage: bench/peers/casadi_shuttle.py [--build build] [--form sx|map] [--scaling dcol|none]
                                      [--skip-dcol FILE] [--checks 20]
 """
@@ -518,35 +526,58 @@ def main():
     print()
     sys.stdout.flush()
 
-    cas = {}
-    for q3 in TABLE1_Q3:
-        cas[("cold", q3)] = (cold.solve(q3, energy.linear_guess(q3)), cold.build_s)
-    prev = None
-    for q3 in TABLE1_Q3:
-        if prev is None:  # the chain starts from the linear guess, as dcol's does
-            cas[("warm", q3)] = (cold.solve(q3, energy.linear_guess(q3)), cold.build_s)
-        else:
-            cas[("warm", q3)] = (warm.solve(q3, prev["x"], prev["lam_x"], prev["lam_g"]),
-                                 warm.build_s)
-        if cas[("warm", q3)][0]["success"]:
-            prev = cas[("warm", q3)][0]
-    # Minimum time from the cold energy solution of q3(0) = 1.9, t_f = 100 s, primal only.
-    physical = [a * t for a, t in zip(cas[("cold", 1.9)][0]["x"].full().ravel(), energy.typ)]
-    x0 = [a / t for a, t in zip([TF_ENERGY] + physical, timeopt.typ)]
-    cas[("route", 1.9)] = (tsolver.solve(1.9, x0), tsolver.build_s)
+    # CasADi's runs, in dcol's row order (cold members, the warm chain, then the route), so
+    # that each row prints as soon as it is done.
+    state = {"prev": None, "energy_19": []}
+    tsolver_warm = None
+
+    def casadi_row(key, d_rows):
+        mode, q3 = key
+        if mode == "cold":
+            c = cold.solve(q3, energy.linear_guess(q3))
+            if q3 == 1.9:
+                state["energy_19"].append(("cold", c))
+            return c, cold.build_s, ""
+        if mode == "warm":
+            prev = state["prev"]
+            if prev is None:  # the chain starts from the linear guess, as dcol's does
+                c, b = cold.solve(q3, energy.linear_guess(q3)), cold.build_s
+            else:
+                c, b = warm.solve(q3, prev["x"], prev["lam_x"], prev["lam_g"]), warm.build_s
+            if c["success"]:
+                state["prev"] = c
+            if q3 == 1.9:
+                state["energy_19"].append(("warm chain", c))
+            return c, b, ""
+        # The route: minimum time from a minimum-energy solution of q3(0) = 1.9 (t_f = 100 s,
+        # primal only). dcol's starts from its cold one; CasADi's from its own solution with the
+        # same optimum if it has one (cold first), else from its first successful one.
+        ref = sorted((r["mode"] != "cold", r["objective"]) for r in d_rows
+                     if r["problem"].startswith("energy") and abs(r["q3_initial"] - 1.9) < 1e-9)
+        good = [(n, c) for n, c in state["energy_19"] if c["success"]]
+        same = [(n, c) for n, c in good
+                if ref and abs(c["objective"] - ref[0][1]) <= 1e-6 * abs(ref[0][1])]
+        if not (same or good):
+            return {"objective": float("nan"), "iterations": 0, "status": "no energy solution",
+                    "success": False, "solve_s": 0.0, "eval_s": 0.0, "history": []}, 0.0, ""
+        name, start = (same or good)[0]
+        physical = [a * t for a, t in zip(start["x"].full().ravel(), energy.typ)]
+        x0 = [a / t for a, t in zip([TF_ENERGY] + physical, timeopt.typ)]
+        return tsolver.solve(1.9, x0), tsolver.build_s, "CasADi's route starts from its %s " \
+            "energy solution (J %.9g); " % (name, start["objective"])
 
     print("| problem | mode | J dcol | J CasADi | rel diff | iter dcol | iter CasADi | same "
           "path for | dcol ms total / solve | CasADi ms total / solve | ratio total | "
           "ratio solve | ms/iter dcol / CasADi | notes |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
-    tsolver_warm = None
     sums = {"d_tot": 0.0, "c_solve": 0.0, "d_iter": 0, "c_iter": 0, "d_solve": 0.0,
             "d_eval": 0.0, "c_eval": 0.0}
     for d in dcol_rows:
         key = (d["mode"], round(d["q3_initial"], 3))
-        c, build_s = cas[key]
+        c, build_s, prefix = casadi_row(key, dcol_rows)
         r, text = note(d, c)
-        if text != "same optimum" and d["status"].startswith("solved") and "x" in d:
+        text = prefix + text
+        if not text.endswith("same optimum") and d["status"].startswith("solved") and "x" in d:
             # Is dcol's point a solution of this NLP for CasADi's Ipopt too? Restart there with
             # its multipliers: a KKT point of the same NLP is accepted within a few iterations.
             if key[0] == "route":
@@ -559,6 +590,9 @@ def main():
             e = solver.solve(key[1], x, lam_x, lam_g)
             text += "; CasADi from dcol's optimum: %s, J %.9g in %d iterations" % (
                 "converged" if e["success"] else e["status"], e["objective"], e["iterations"])
+        starts_alike = bool(c["history"]) and bool(d["history"]) and abs(
+            c["history"][0] - d["history"][0][0]) <= 1e-6 * max(1.0, abs(d["history"][0][0]))
+        path = str(same_path(d["history"], c["history"])) if starts_alike else "start differs"
         d_tot = d["setup_s"] + d["solve_s"]
         c_tot = build_s + c["solve_s"]
         sums["d_tot"] += d_tot
@@ -568,10 +602,10 @@ def main():
         sums["c_iter"] += c["iterations"]
         sums["d_eval"] += d["eval_s"]
         sums["c_eval"] += c["eval_s"]
-        print("| %s | %s | %.9g | %.9g | %.1e | %d | %d | %d | %.0f / %.0f | %.0f / %.0f | %.3f | "
+        print("| %s | %s | %.9g | %.9g | %.1e | %d | %d | %s | %.0f / %.0f | %.0f / %.0f | %.3f | "
               "%.3f | %.2f / %.1f | %s |" % (
                   d["problem"], d["mode"], d["objective"], c["objective"], r, d["iterations"],
-                  c["iterations"], same_path(d["history"], c["history"]), 1e3 * d_tot,
+                  c["iterations"], path, 1e3 * d_tot,
                   1e3 * d["solve_s"], 1e3 * c_tot, 1e3 * c["solve_s"], d_tot / c_tot,
                   d["solve_s"] / c["solve_s"], 1e3 * d["solve_s"] / max(d["iterations"], 1),
                   1e3 * c["solve_s"] / max(c["iterations"], 1), text))
@@ -579,8 +613,9 @@ def main():
     builds = cold.build_s + warm.build_s + tsolver.build_s
     print()
     print("All %d solves: dcol %.1f s (set-up included); CasADi %.1f s (three builds %.1f s + "
-          "solves %.1f s). Mean time per iteration: dcol %.2f ms (%.0f %% in evaluations), "
-          "CasADi %.1f ms (%.0f %% in evaluations). Script wall time %.0f s." % (
+          "solves %.1f s; the restarts from dcol's optima are checks, not counted). Mean time per "
+          "iteration: dcol %.2f ms (%.0f %% in evaluations), CasADi %.1f ms (%.0f %% in "
+          "evaluations). Script wall time %.0f s." % (
               len(dcol_rows), sums["d_tot"], builds + sums["c_solve"], builds, sums["c_solve"],
               1e3 * sums["d_solve"] / sums["d_iter"], 100 * sums["d_eval"] / sums["d_solve"],
               1e3 * sums["c_solve"] / sums["c_iter"], 100 * sums["c_eval"] / sums["c_solve"],

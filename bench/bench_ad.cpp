@@ -30,8 +30,8 @@ void test_function(const T* z, T* out) {
   }
 }
 
-const double kPoint[kIn] = {0.3, -0.2, 0.7, 1.1, -0.5, 0.05, 0.9, -1.2,
-                            0.4, 0.6, -0.8, 0.2, 1.3, -0.1, 0.25};
+const double kPoint[kIn] = {0.3, -0.2, 0.7,  1.1, -0.5, 0.05, 0.9, -1.2,
+                            0.4, 0.6,  -0.8, 0.2, 1.3,  -0.1, 0.25};
 
 void BM_JacobianDcolDual(benchmark::State& state) {
   using D = dcol::ad::Dual<16>;
@@ -74,7 +74,8 @@ void BM_HessianEigenNestedAutoDiff(benchmark::State& state) {
   for (auto _ : state) {
     for (int i = 0; i < kIn; ++i) {
       Eigen::Matrix<Inner, 16, 1> d;
-      for (int j = 0; j < 16; ++j) d[j] = Inner(i == j ? 1.0 : 0.0, Eigen::Matrix<double, 16, 1>::Zero());
+      for (int j = 0; j < 16; ++j)
+        d[j] = Inner(i == j ? 1.0 : 0.0, Eigen::Matrix<double, 16, 1>::Zero());
       in[i] = Outer(Inner(kPoint[i], Eigen::Matrix<double, 16, 1>::Unit(i)), d);
     }
     test_function(in, out);

@@ -36,7 +36,8 @@ double max_error(const dcol::ocp::Problem& problem, const dcol::solution::Soluti
   for (const auto& p : dcol::refine::estimate_errors(problem, s)) {
     e = std::max(e, p.max_relative());
     if (!optimality) continue;
-    for (const auto& i : p.intervals) e = std::max(e, i.optimality_bound / (1 + std::abs(s.objective)));
+    for (const auto& i : p.intervals)
+      e = std::max(e, i.optimality_bound / (1 + std::abs(s.objective)));
   }
   return e;
 }
@@ -95,11 +96,11 @@ int main() {
   const Row rows[] = {
       {"hypersensitive (tf = 10000)", [] { return dcol::models::hypersensitive(10000.0); }, 20,
        40000, false},
-      {"double integrator, minimum time", dcol::models::double_integrator_min_time, 15, 5000,
-       true},
+      {"double integrator, minimum time", dcol::models::double_integrator_min_time, 15, 5000, true},
   };
-  std::printf("| problem | refined points | rounds | max error | refine s | uniform points | "
-              "uniform error | uniform s (search) | ratio |\n|---|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| problem | refined points | rounds | max error | refine s | uniform points | "
+      "uniform error | uniform s (search) | ratio |\n|---|---|---|---|---|---|---|---|---|\n");
   for (const Row& row : rows) {
     const auto problem = row.make();
     dcol::SolveOptions o;
@@ -117,8 +118,8 @@ int main() {
                 res.history.size(),
                 std::max(res.history.back().max_error,
                          row.optimality ? res.history.back().max_optimality : 0.0),
-                refine_seconds,
-                u.intervals < 0 ? "> " : "", std::abs(u.intervals) + 1, u.error, u.seconds,
+                refine_seconds, u.intervals < 0 ? "> " : "", std::abs(u.intervals) + 1, u.error,
+                u.seconds,
                 u.intervals > 0 ? static_cast<double>(refined) / (u.intervals + 1) : 0.0);
     std::fflush(stdout);
   }

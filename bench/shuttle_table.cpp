@@ -259,7 +259,8 @@ int main(int argc, char** argv) {
     } else if (std::strcmp(argv[a], "--nlp-dump") == 0) {
       return nlp_dump();
     } else {
-      std::fprintf(stderr, "usage: shuttle_table [--json [--iterates]] [--dynamics-check N] [--nlp-dump]\n");
+      std::fprintf(
+          stderr, "usage: shuttle_table [--json [--iterates]] [--dynamics-check N] [--nlp-dump]\n");
       return 2;
     }
   }
@@ -316,16 +317,16 @@ int main(int argc, char** argv) {
   // objective: primal start only, as the continuation's objective-change stages do.
   ShuttleProblemOptions po;
   po.q3_initial = 1.9;
-  Row r = run("time q3(0)=1.900", "route", "energy q3(0)=1.900 (cold)", 1.9,
-              [&](dcol::SolveOptions o) {
-                o.warm_start_multipliers = false;
-                if (!energy_19.succeeded()) {
-                  dcol::solution::Solution none;
-                  none.message = "the minimum-energy solve failed";
-                  return none;
-                }
-                return dcol::solve(dcol::models::shuttle_min_time(arm, po), o, energy_19);
-              });
+  Row r =
+      run("time q3(0)=1.900", "route", "energy q3(0)=1.900 (cold)", 1.9, [&](dcol::SolveOptions o) {
+        o.warm_start_multipliers = false;
+        if (!energy_19.succeeded()) {
+          dcol::solution::Solution none;
+          none.message = "the minimum-energy solve failed";
+          return none;
+        }
+        return dcol::solve(dcol::models::shuttle_min_time(arm, po), o, energy_19);
+      });
   all_ok = all_ok && r.s.succeeded();
   print_row(r, json, iterates);
   return all_ok ? 0 : 1;

@@ -210,8 +210,8 @@ TEST(Nlp, ScalingFollowsBoundsAndOverrides) {
   ASSERT_TRUE(nlp.scaling(fs, xs, gs));
   EXPECT_DOUBLE_EQ(fs, 0.25);
   const int node1 = nlp.layout().phases[0].node[1];
-  EXPECT_DOUBLE_EQ(xs[node1 + 0], 1.0);        // x: guess-sized (only an upper bound): 1
-  EXPECT_DOUBLE_EQ(xs[node1 + 1], 1.0 / 4.0);  // v: overridden, used as given
+  EXPECT_DOUBLE_EQ(xs[node1 + 0], 1.0);          // x: guess-sized (only an upper bound): 1
+  EXPECT_DOUBLE_EQ(xs[node1 + 1], 1.0 / 4.0);    // v: overridden, used as given
   EXPECT_DOUBLE_EQ(xs[node1 + 2], 10.0 / 20.0);  // u: typical 20, brought to the band's edge 10
   EXPECT_DOUBLE_EQ(gs[nlp.layout().phases[0].defect_row + 1], 1.0 / 4.0);  // v's defect
   // A small typical size is brought up to 1/10; sizes within [1/10, 10] are left alone.

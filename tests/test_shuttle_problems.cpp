@@ -31,8 +31,8 @@ dcol::SolveOptions grid(int intervals) {
 // through which the nearest-point region changes).
 TEST(ShuttleWall, DerivativesMatchFiniteDifferences) {
   const ShuttleArm arm;
-  const auto fn = dcol::ocp::make_point_function("wall", 12, 3, 0, 1,
-                                                 dcol::models::ShuttleWallDistance(arm));
+  const auto fn =
+      dcol::ocp::make_point_function("wall", 12, 3, 0, 1, dcol::models::ShuttleWallDistance(arm));
   auto ws = fn.make_workspace();
   std::mt19937 rng(5);
   const auto& p = arm.parameters();
@@ -43,7 +43,8 @@ TEST(ShuttleWall, DerivativesMatchFiniteDifferences) {
       z[3 + i] = std::uniform_real_distribution<double>(p.joint_lower[i], p.joint_upper[i])(rng);
     }
     const Eigen::Vector3d c = arm.satellite_centre(z.segment<3>(3));
-    const double kink = std::min({std::abs(c[0] - 2.3), std::abs(c[0] - 2.5), std::abs(c[2] - 0.3)});
+    const double kink =
+        std::min({std::abs(c[0] - 2.3), std::abs(c[0] - 2.5), std::abs(c[2] - 0.3)});
     if (kink < 1e-3) continue;
     ++checked;
     double value = 0;

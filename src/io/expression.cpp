@@ -6,8 +6,8 @@
 // a definition is simply the node its text lowers to, so every later use shares it. The
 // program is the used part of that graph in creation order (which is topological), with
 // registers reused once a value's last reader has run.
-#include "dcol/io/edit_distance.hpp"
 #include "dcol/io/expression.hpp"
+#include "dcol/io/edit_distance.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -226,7 +226,6 @@ std::string compose(Origin origin, int index, const std::string& name,
   if (column > 0) message += caret_display(expression, line, column);
   return message;
 }
-
 
 std::string lower(std::string s) {
   for (char& ch : s) {

@@ -46,8 +46,9 @@ ModelArgument path_argument(std::string name, std::string description) {
 
 std::vector<ModelArgument> shuttle_arguments(bool minimum_time) {
   std::vector<ModelArgument> a = {
-      path_argument("parameters", "a model parameter file like data/models/shuttle_arm.yaml; "
-                                  "empty: the spec's values"),
+      path_argument("parameters",
+                    "a model parameter file like data/models/shuttle_arm.yaml; "
+                    "empty: the spec's values"),
       number_argument("q3_initial", 1.9, "the elbow angle q3(0), rad"),
       number_argument("wall", 1.0, "1: the bay-wall constraint Delta >= safety_margin; 0: off"),
       number_argument("safety_margin", 0.0, "added to the satellite's radius, m"),
@@ -87,8 +88,8 @@ models::ShuttleProblemOptions shuttle_options_from(const ModelArguments& a, bool
 ocp::Problem shuttle_problem(const ModelArguments& a, bool minimum_time) {
   const models::ShuttleArm arm = shuttle_arm_from(a);
   const models::ShuttleProblemOptions o = shuttle_options_from(a, minimum_time);
-  ocp::Problem problem = minimum_time ? models::shuttle_min_time(arm, o)
-                                      : models::shuttle_min_energy(arm, o);
+  ocp::Problem problem =
+      minimum_time ? models::shuttle_min_time(arm, o) : models::shuttle_min_energy(arm, o);
   if (a.number("hull") != 0.0) models::add_shuttle_hull_constraints(problem.phase(0), arm, {});
   return problem;
 }
@@ -145,8 +146,8 @@ ModelRegistry make_builtin_registry() {
   r.add({"shuttle_min_energy",
          "the shuttle-arm-satellite manoeuvre minimising int u^T u over a fixed final time "
          "(specs/shuttle_arm.md)",
-         shuttle_arguments(false), [](const ModelArguments& a) { return shuttle_problem(a, false); },
-         shuttle_seed});
+         shuttle_arguments(false),
+         [](const ModelArguments& a) { return shuttle_problem(a, false); }, shuttle_seed});
   r.add({"shuttle_min_time",
          "the shuttle-arm-satellite manoeuvre in minimum time (specs/shuttle_arm.md)",
          shuttle_arguments(true), [](const ModelArguments& a) { return shuttle_problem(a, true); },
@@ -160,9 +161,9 @@ ModelRegistry make_builtin_registry() {
            const ocp::Problem problem = models::planar_obstacles_example();
            const seed::SeedResult s = seed::pseudo_return_seed(seed::planar_example());
            if (!s.ok()) throw InputError("the seeder failed on the planar example: " + s.message);
-           return std::vector<ocp::Guess>{
-               seed::seed_guess(s.trajectory, problem.phase(0), models::planar_obstacles_guess_map(),
-                                seed::guess_times(s.trajectory))};
+           return std::vector<ocp::Guess>{seed::seed_guess(s.trajectory, problem.phase(0),
+                                                           models::planar_obstacles_guess_map(),
+                                                           seed::guess_times(s.trajectory))};
          }});
   return r;
 }

@@ -2,8 +2,8 @@
 // keys are checked against the keys that level accepts, every value's type and shape against what
 // the key needs, and every error is thrown at the position of the node at fault (the parent's for
 // a missing key). yaml-cpp stays in this file; the rest of dcol sees ocp::Problem and options.
-#include "dcol/io/edit_distance.hpp"
 #include "dcol/io/problem_file.hpp"
+#include "dcol/io/edit_distance.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -111,7 +111,6 @@ const std::vector<std::string> kSchemeNames = {"trapezoidal", "hermite-simpson",
                                                "hermite-simpson-compressed"};
 
 // ---- Names and suggestions ------------------------------------------------------------------
-
 
 std::string folded(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));

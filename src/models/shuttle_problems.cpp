@@ -21,11 +21,10 @@ struct FinalTimeCost {
 ocp::Phase& common(ocp::Problem& problem, const ShuttleArm& arm,
                    const ShuttleProblemOptions& options) {
   const ShuttleArmParameters& p = arm.parameters();
-  ocp::Phase& phase = problem.add_phase(
-      "manoeuvre",
-      {"phi1", "phi2", "phi3", "q1", "q2", "q3", "phi1_dot", "phi2_dot", "phi3_dot", "q1_dot",
-       "q2_dot", "q3_dot"},
-      {"u1", "u2", "u3"});
+  ocp::Phase& phase = problem.add_phase("manoeuvre",
+                                        {"phi1", "phi2", "phi3", "q1", "q2", "q3", "phi1_dot",
+                                         "phi2_dot", "phi3_dot", "q1_dot", "q2_dot", "q3_dot"},
+                                        {"u1", "u2", "u3"});
   phase.set_dynamics(arm);
   const double inf = ocp::kInf;
   VectorXd lower = VectorXd::Constant(12, -inf), upper = VectorXd::Constant(12, inf);
@@ -71,8 +70,7 @@ ocp::Problem shuttle_min_time(const ShuttleArm& arm, const ShuttleProblemOptions
   ocp::Problem problem;
   ocp::Phase& phase = common(problem, arm, options);
   phase.set_mayer(FinalTimeCost{});
-  phase.set_final_time_bounds(options.final_time_min, options.final_time_max,
-                              options.final_time);
+  phase.set_final_time_bounds(options.final_time_min, options.final_time_max, options.final_time);
   problem.set_objective_scale(1.0 / options.final_time);
   return problem;
 }

@@ -77,7 +77,8 @@ ShuttleSeed shuttle_rest_to_rest_seed(const ShuttleArm& arm, double q3_initial, 
   for (int j = 0; j < k; ++j) {
     const int a = std::max(j - 1, 0), b = std::min(j + 1, k - 1);
     Eigen::Matrix<double, 6, 1> acc;
-    acc.head<3>() = (g.states.block<3, 1>(6, b) - g.states.block<3, 1>(6, a)) / (s.time[b] - s.time[a]);
+    acc.head<3>() =
+        (g.states.block<3, 1>(6, b) - g.states.block<3, 1>(6, a)) / (s.time[b] - s.time[a]);
     acc.tail<3>() = s.control.col(j);
     const Eigen::Matrix<double, 12, 1> x = g.states.col(j);
     const Eigen::Matrix<double, 6, 1> tau = arm.mass_matrix(x) * acc - arm.bias(x);

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "../internal/yaml_file.hpp"
 #include "dcol/core/error.hpp"
 #include "dcol/io/json_writer.hpp"
-#include "../internal/yaml_file.hpp"
 
 namespace dcol::solution {
 

@@ -860,10 +860,10 @@ void Transcription::Impl::compute_scaling() {
       double magnitude = 0.0;
       for (int var : points) magnitude = std::max(magnitude, std::abs(v0[var + i]));
       const double user = i < nx ? phase.state_scale()[i] : phase.control_scale()[i - nx];
-      const double typ = i < nx ? typical(user, phase.state_lower()[i], phase.state_upper()[i],
-                                          magnitude)
-                                : typical(user, phase.control_lower()[i - nx],
-                                          phase.control_upper()[i - nx], magnitude);
+      const double typ =
+          i < nx ? typical(user, phase.state_lower()[i], phase.state_upper()[i], magnitude)
+                 : typical(user, phase.control_lower()[i - nx], phase.control_upper()[i - nx],
+                           magnitude);
       // A scale the user gives is used as it is; derived ones only outside the band.
       const double factor = user > 0 ? 1.0 / user : scale_for(typ);
       for (int var : points) x_scale[var + i] = factor;
@@ -884,7 +884,8 @@ void Transcription::Impl::compute_scaling() {
   for (int i = 0; i < layout.num_parameters; ++i) {
     const auto& p = problem.parameters()[i];
     x_scale[layout.parameter + i] =
-        p.scale > 0 ? 1.0 / p.scale : scale_for(typical(p.scale, p.lower, p.upper, std::abs(p.guess)));
+        p.scale > 0 ? 1.0 / p.scale
+                    : scale_for(typical(p.scale, p.lower, p.upper, std::abs(p.guess)));
   }
   // Inequality and equality rows other than defects: by the size of their finite bounds.
   for (int row = 0; row < layout.num_constraints; ++row) {

@@ -319,9 +319,8 @@ class AdFunction final : public FunctionImpl {
     for (int j = 0; j < num_inputs_; ++j) {
       if (used[j]) hess_inputs_.push_back(j);
     }
-    std::stable_sort(hess_inputs_.begin(), hess_inputs_.end(), [&](int a, int b) {
-      return hessian_input_uses_[a] > hessian_input_uses_[b];
-    });
+    std::stable_sort(hess_inputs_.begin(), hess_inputs_.end(),
+                     [&](int a, int b) { return hessian_input_uses_[a] > hessian_input_uses_[b]; });
     std::vector<int> slot(num_inputs_, -1);
     for (int k = 0; k < static_cast<int>(hess_inputs_.size()); ++k) slot[hess_inputs_[k]] = k;
     const int count = static_cast<int>(hess_inputs_.size());
@@ -423,7 +422,7 @@ class AdFunction final : public FunctionImpl {
   int jac_capacity_ = 4;
   std::vector<std::vector<ChunkEntry>> jac_entries_by_chunk_;
   std::vector<long> hessian_input_uses_;  // per input, from the trace
-  std::vector<int> hess_inputs_;           // in the order of their directions
+  std::vector<int> hess_inputs_;          // in the order of their directions
   int hess_capacity_ = 4;
   int hess_chunk_ = kMaxHessianCapacity;
   std::vector<HessianPass> hess_passes_;

@@ -23,8 +23,10 @@ struct ShuttleWallDistance {
   double margin;
   explicit ShuttleWallDistance(const ShuttleArm& a)
       : arm(a),
-        wall(Eigen::Vector3d(a.parameters().wall.x1_min, -geometry::kInfinity, -geometry::kInfinity),
-             Eigen::Vector3d(a.parameters().wall.x1_max, geometry::kInfinity, a.parameters().wall.x3_max)),
+        wall(
+            Eigen::Vector3d(a.parameters().wall.x1_min, -geometry::kInfinity, -geometry::kInfinity),
+            Eigen::Vector3d(a.parameters().wall.x1_max, geometry::kInfinity,
+                            a.parameters().wall.x3_max)),
         radius(a.parameters().satellite_radius),
         margin(a.parameters().wall.safety_margin) {}
   template <class T>

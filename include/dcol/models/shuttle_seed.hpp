@@ -14,15 +14,15 @@
 namespace dcol::models {
 
 struct ShuttleSeed {
-  ocp::Guess guess;  // states (phi, q, phi_dot, q_dot) and torques at `samples` times
-  double time = 0.0;  // the rest-to-rest motion time
+  ocp::Guess guess;                // states (phi, q, phi_dot, q_dot) and torques at `samples` times
+  double time = 0.0;               // the rest-to-rest motion time
   double peak_torque_ratio = 0.0;  // max |u_i| / torque bound along the seed
 };
 
 // With motion_time > 0 the motion is stretched to that duration: without gravity the dynamics
 // scale exactly (time by k, rates by 1/k, torques by 1/k^2), so the seed stays consistent; this
 // seeds fixed-time problems such as minimum energy at 100 s.
-ShuttleSeed shuttle_rest_to_rest_seed(const ShuttleArm& arm, double q3_initial,
-                                      int samples = 201, double motion_time = 0.0);
+ShuttleSeed shuttle_rest_to_rest_seed(const ShuttleArm& arm, double q3_initial, int samples = 201,
+                                      double motion_time = 0.0);
 
 }  // namespace dcol::models

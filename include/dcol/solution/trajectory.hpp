@@ -26,11 +26,11 @@ class PhaseTrajectory {
   double tf = 1.0;
   std::vector<std::string> state_names;
   std::vector<std::string> control_names;
-  MatrixXd states;        // nx x (N + 1), at the nodes
-  MatrixXd controls;      // nu x (N + 1)
-  MatrixXd derivatives;   // nx x (N + 1): f at the nodes
-  MatrixXd mid_states;    // nx x N: Hermite-Simpson midpoint states (separated: variables)
-  MatrixXd mid_controls;  // nu x N: separated: variables; compressed: node averages
+  MatrixXd states;         // nx x (N + 1), at the nodes
+  MatrixXd controls;       // nu x (N + 1)
+  MatrixXd derivatives;    // nx x (N + 1): f at the nodes
+  MatrixXd mid_states;     // nx x N: Hermite-Simpson midpoint states (separated: variables)
+  MatrixXd mid_controls;   // nu x N: separated: variables; compressed: node averages
   VectorXd control_lower;  // bounds for the interpolant (empty: none)
   VectorXd control_upper;
   // Estimates from the NLP's multipliers (adjoints.hpp); empty when there were none.

@@ -7,6 +7,7 @@
 
 #include "dcol/core/error.hpp"
 #include "dcol/models/validation.hpp"
+#include "dcol/solution/report.hpp"
 #include "dcol/solution/writers.hpp"
 #include "dcol/solve.hpp"
 
@@ -125,3 +126,48 @@ TEST(Writers, MalformedResultFilesNameTheProblem) {
 }
 
 }  // namespace
+
+// The report: Bryson-Denham with x <= l as a path constraint is active on [3l, 1 - 3l] with
+// u = 0 there (analytic); the minimum-time double integrator is bang-bang, its control at a bound
+// all the time.
+TEST(Report, ActiveArcControlsAndBoundShares) {
+  const double l = 1.0 / 9.0;
+  dcol::ocp::Problem problem = dcol::models::bryson_denham(l);
+  dcol::ocp::Phase& phase = problem.phase(0);
+  phase.set_state_bounds(VectorXd::Constant(2, -dcol::ocp::kInf),
+                         VectorXd::Constant(2, dcol::ocp::kInf));
+  phase.add_path_constraint(
+      "x_max", VectorXd::Constant(1, -dcol::ocp::kInf), VectorXd::Constant(1, l),
+      [](const auto& x, const auto&, const auto&, const auto&, auto& g) { g[0] = x[0]; });
+  dcol::SolveOptions o;
+  o.grid = {Scheme::kHermiteSimpsonSeparated, Mesh::uniform(30)};
+  const auto s = dcol::solve(problem, o);
+  ASSERT_TRUE(s.succeeded()) << s.message;
+  dcol::solution::ReportOptions ro;
+  ro.active_tolerance = 1e-5;
+  const auto report = dcol::solution::make_report(problem, s, ro);
+  ASSERT_EQ(report.phases.size(), 1u);
+  const auto& ph = report.phases[0];
+  ASSERT_EQ(ph.active.size(), 1u);
+  EXPECT_EQ(ph.active[0].constraint, "x_max");
+  ASSERT_EQ(ph.active[0].intervals.size(), 1u);
+  // The arc's ends within one interval (1/30) of 3l and 1 - 3l.
+  EXPECT_NEAR(ph.active[0].intervals[0].first, 3 * l, 1.0 / 30);
+  EXPECT_NEAR(ph.active[0].intervals[0].second, 1 - 3 * l, 1.0 / 30);
+  ASSERT_EQ(ph.active[0].controls.size(), 1u);
+  ASSERT_EQ(ph.active[0].controls[0].size(), 1u);
+  const auto& u = ph.active[0].controls[0][0];
+  EXPECT_EQ(u.control, "u");
+  // u = 0 on the arc, -2/(3l) = -6 just before it: near the ends the interpolant moves away.
+  EXPECT_NEAR(u.mean, 0.0, 0.5);
+  EXPECT_LE(u.min, u.mean);
+  EXPECT_GE(u.max, u.mean);
+
+  const dcol::ocp::Problem di = dcol::models::double_integrator_min_time();
+  const auto t = dcol::solve(di, o);
+  ASSERT_TRUE(t.succeeded()) << t.message;
+  const auto bang = dcol::solution::make_report(di, t);
+  ASSERT_EQ(bang.phases[0].control_at_bound.size(), 1u);
+  EXPECT_GT(bang.phases[0].control_at_bound[0].second, 0.9);
+  EXPECT_TRUE(bang.phases[0].active.empty());
+}

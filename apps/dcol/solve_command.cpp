@@ -195,14 +195,9 @@ int solve_command(const SolveArgs& args, std::ostream& out, std::ostream& err) {
         out << "\n";
         for (std::size_t k = 0; k < a.intervals.size(); ++k) {
           out << "      controls there (mean, range):";
-          for (std::size_t i = 0; i < a.controls[k].size(); ++i) {
-            const Eigen::Vector3d& c = a.controls[k][i];
-            out << " "
-                << (i < solution.phases.front().control_names.size()
-                        ? solution.phases.front().control_names[i]
-                        : std::string("u"))
-                << " " << format_number(c[0], 4) << " [" << format_number(c[1], 4) << ", "
-                << format_number(c[2], 4) << "]";
+          for (const auto& c : a.controls[k]) {
+            out << " " << c.control << " " << format_number(c.mean, 4) << " ["
+                << format_number(c.min, 4) << ", " << format_number(c.max, 4) << "]";
           }
           out << "\n";
         }

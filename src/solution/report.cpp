@@ -61,14 +61,15 @@ Report make_report(const ocp::Problem& problem, const Solution& solution,
     // The controls along each active interval.
     for (auto& a : active) {
       for (const auto& [from, to] : a.intervals) {
-        std::vector<Eigen::Vector3d> stats(nu, Eigen::Vector3d(0.0, 1e300, -1e300));
+        std::vector<PhaseReport::Active::ControlRange> stats(nu);
+        for (int i = 0; i < nu; ++i) stats[i] = {traj.control_names[i], 0.0, ocp::kInf, -ocp::kInf};
         const int samples = 50;
         for (int j = 0; j <= samples; ++j) {
           const VectorXd u = traj.admissible_control(from + (to - from) * j / samples);
           for (int i = 0; i < nu; ++i) {
-            stats[i][0] += u[i] / (samples + 1);
-            stats[i][1] = std::min(stats[i][1], u[i]);
-            stats[i][2] = std::max(stats[i][2], u[i]);
+            stats[i].mean += u[i] / (samples + 1);
+            stats[i].min = std::min(stats[i].min, u[i]);
+            stats[i].max = std::max(stats[i].max, u[i]);
           }
         }
         a.controls.push_back(stats);

@@ -28,8 +28,12 @@ struct PhaseReport {
   struct Active {
     std::string constraint;
     std::vector<std::pair<double, double>> intervals;
-    // Per interval, per control: the control's mean, smallest and largest value on it.
-    std::vector<std::vector<Eigen::Vector3d>> controls;
+    struct ControlRange {
+      std::string control;
+      double mean = 0.0, min = 0.0, max = 0.0;
+    };
+    // Per interval, per control: its mean, smallest and largest value on the interval.
+    std::vector<std::vector<ControlRange>> controls;
   };
   std::vector<Active> active;
   std::vector<std::pair<std::string, double>> control_at_bound;  // share of [t0, tf] in [0, 1]

@@ -43,9 +43,15 @@ void BM_DynamicsDouble(benchmark::State& state) {
 }
 BENCHMARK(BM_DynamicsDouble);
 
+// Argument 1: the recorded tape (the default); 0: dual numbers only.
+dcol::ad::VectorFunction point_function(const benchmark::State& state) {
+  return dcol::ad::make_ad_function("shuttle_arm", 16, 12,
+                                    PointFunction{dcol::models::ShuttleArm()},
+                                    dcol::ad::AdOptions{state.range(0) != 0});
+}
+
 void BM_Jacobian(benchmark::State& state) {
-  const auto f =
-      dcol::ad::make_ad_function("shuttle_arm", 16, 12, PointFunction{dcol::models::ShuttleArm()});
+  const auto f = point_function(state);
   auto ws = f.make_workspace();
   const Eigen::VectorXd z = point();
   Eigen::VectorXd out(12), jac(f.jacobian_pattern().size());
@@ -56,11 +62,10 @@ void BM_Jacobian(benchmark::State& state) {
   }
   state.counters["nonzeros"] = static_cast<double>(jac.size());
 }
-BENCHMARK(BM_Jacobian);
+BENCHMARK(BM_Jacobian)->ArgName("tape")->Arg(1)->Arg(0);
 
 void BM_HessianOfLagrangian(benchmark::State& state) {
-  const auto f =
-      dcol::ad::make_ad_function("shuttle_arm", 16, 12, PointFunction{dcol::models::ShuttleArm()});
+  const auto f = point_function(state);
   auto ws = f.make_workspace();
   const Eigen::VectorXd z = point();
   Eigen::VectorXd lambda = Eigen::VectorXd::LinSpaced(12, -1.0, 1.0);
@@ -72,6 +77,6 @@ void BM_HessianOfLagrangian(benchmark::State& state) {
   }
   state.counters["nonzeros"] = static_cast<double>(hess.size());
 }
-BENCHMARK(BM_HessianOfLagrangian);
+BENCHMARK(BM_HessianOfLagrangian)->ArgName("tape")->Arg(1)->Arg(0);
 
 }  // namespace

@@ -8,6 +8,7 @@ function(dcol_add_test name)
 endfunction()
 
 dcol_add_test(ad)
+dcol_add_test(tape)
 dcol_add_test(seed_return_function)
 dcol_add_test(seed_obstacles)
 dcol_add_test(spatial)

@@ -655,8 +655,10 @@ class Parser {
     source.program = program;
     source.watch = std::make_shared<NonFiniteWatch>();
     try {
-      ad::VectorFunction f = ad::make_ad_function(name, program.num_inputs(), program.num_outputs(),
-                                                  WatchedProgram(program, source.watch));
+      // Duals, not a tape: the watch must see the derivative evaluations to explain a NaN.
+      ad::VectorFunction f =
+          ad::make_ad_function(name, program.num_inputs(), program.num_outputs(),
+                               WatchedProgram(program, source.watch), ad::AdOptions{false});
       file_.expressions.push_back(std::move(source));
       return f;
     } catch (const InputError& e) {

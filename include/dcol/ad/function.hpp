@@ -21,6 +21,8 @@
 
 #include "dcol/ad/dual.hpp"
 #include "dcol/ad/dual2.hpp"
+#include "dcol/ad/tape.hpp"
+#include "dcol/ad/tape_program.hpp"
 #include "dcol/ad/tracer.hpp"
 #include "dcol/core/error.hpp"
 #include "dcol/core/sparsity.hpp"
@@ -50,6 +52,8 @@ class FunctionImpl {
   int num_outputs() const { return num_outputs_; }
   const SparsityPattern& jacobian_pattern() const { return jacobian_pattern_; }
   const SparsityPattern& hessian_pattern() const { return hessian_pattern_; }
+  // Whether derivatives come from a recorded tape (at points where its guards hold).
+  virtual bool taped() const { return false; }
 
  protected:
   FunctionImpl(std::string name, int num_inputs, int num_outputs)
@@ -84,6 +88,7 @@ class VectorFunction {
   int num_outputs() const { return impl_->num_outputs(); }
   const SparsityPattern& jacobian_pattern() const { return impl_->jacobian_pattern(); }
   const SparsityPattern& hessian_pattern() const { return impl_->hessian_pattern(); }
+  bool taped() const { return impl_->taped(); }
 
   Workspace make_workspace() const { return Workspace(impl_->make_workspace()); }
   void eval(Workspace& ws, const double* z, double* out) const { impl_->eval(ws.get(), z, out); }
@@ -98,9 +103,19 @@ class VectorFunction {
   std::shared_ptr<const FunctionImpl> impl_;
 };
 
+// How make_ad_function differentiates.
+struct AdOptions {
+  // Record a tape where the function allows it (see above); false: dual numbers only.
+  bool tape = true;
+};
+
 namespace detail {
 
 constexpr int kMaxHessianCapacity = 32;
+// A tape's arrays of tangents stay below this many doubles, and its rows at most 32 wide;
+// larger functions use duals.
+constexpr long kMaxTapeEntries = 1L << 21;
+constexpr int kMaxTapeWidth = 32;
 
 inline int capacity_for(int n) {
   for (int c : {4, 8, 16, 32}) {
@@ -168,16 +183,28 @@ class HessianBuffersOf : public HessianBuffers {
   std::vector<Dual2<C>> in, out;
 };
 
+// Rows of `stride` doubles per node; all zero to start with (TapeProgram's conventions).
+struct TapeBuffers {
+  TapeBuffers(int nodes, int stride)
+      : values(nodes),
+        jacobian_tangents(static_cast<long>(nodes) * stride, 0.0),
+        hessian_tangents(static_cast<long>(nodes) * stride, 0.0),
+        adjoints(nodes, 0.0),
+        adjoint_tangents(static_cast<long>(nodes) * stride, 0.0) {}
+  std::vector<double> values, jacobian_tangents, hessian_tangents, adjoints, adjoint_tangents;
+};
+
 class AdWorkspace : public FunctionWorkspace {
  public:
   std::unique_ptr<JacobianBuffers> jac;
   std::unique_ptr<HessianBuffers> hess;
+  std::unique_ptr<TapeBuffers> tape;
 };
 
 template <class F>
 class AdFunction final : public FunctionImpl {
  public:
-  AdFunction(std::string name, int num_inputs, int num_outputs, F f)
+  AdFunction(std::string name, int num_inputs, int num_outputs, F f, AdOptions options)
       : FunctionImpl(std::move(name), num_inputs, num_outputs), f_(std::move(f)) {
     if (num_inputs > kTracerMaxInputs) {
       throw InputError("function '" + name_ + "' has " + std::to_string(num_inputs) +
@@ -187,7 +214,10 @@ class AdFunction final : public FunctionImpl {
     trace();
     plan_jacobian();
     plan_hessian();
+    if (options.tape) record_tape();
   }
+
+  bool taped() const override { return tape_ != nullptr; }
 
   std::unique_ptr<FunctionWorkspace> make_workspace() const override {
     auto ws = std::make_unique<AdWorkspace>();
@@ -202,6 +232,9 @@ class AdFunction final : public FunctionImpl {
         ws->hess = std::make_unique<HessianBuffersOf<decltype(c)::value>>(n, m);
       });
     }
+    if (tape_ != nullptr) {
+      ws->tape = std::make_unique<TapeBuffers>(tape_->size(), tape_stride_);
+    }
     return ws;
   }
 
@@ -215,12 +248,16 @@ class AdFunction final : public FunctionImpl {
       eval(ws, z, out);
       return;
     }
+    if (tape_ != nullptr && jacobian_from_tape(static_cast<AdWorkspace&>(ws), z, out, jac)) return;
     dispatch(jac_capacity_, [&](auto c) { jacobian_with<decltype(c)::value>(ws, z, out, jac); });
   }
 
   void hessian(FunctionWorkspace& ws, const double* z, const double* weights,
                double* hess) const override {
     if (hess_inputs_.empty()) return;
+    if (tape_ != nullptr && hessian_from_tape(static_cast<AdWorkspace&>(ws), z, weights, hess)) {
+      return;
+    }
     dispatch(hess_capacity_,
              [&](auto c) { hessian_with<decltype(c)::value>(ws, z, weights, hess); });
   }
@@ -357,6 +394,92 @@ class AdFunction final : public FunctionImpl {
     hess_chunk_ = chunk;
   }
 
+  // Records the tape at the first nominal point where the function does not throw. No tape when
+  // the function reads plain values from its scalars or the tape would be too large.
+  void record_tape() {
+    const int n = num_inputs_, m = num_outputs_;
+    for (int trial = 0; trial < 8; ++trial) {
+      Tape tape;
+      std::vector<TapeVar> in(n), out(m);
+      {
+        TapeRecorder recorder(tape);
+        for (int i = 0; i < n; ++i) {
+          in[i] = detail::record(TapeOp::kInput, nominal_value(trial, i), i);
+        }
+        try {
+          call<TapeVar>(in.data(), out.data());
+        } catch (const std::exception&) {
+          continue;
+        }
+      }
+      if (tape.opaque) return;
+      auto program = std::make_shared<TapeProgram>(tape, in, out);
+      std::vector<int> jacobian_directions = hess_inputs_;
+      std::vector<char> taken(n, 0);
+      for (int j : hess_inputs_) taken[j] = 1;
+      for (int j : jac_columns_) {
+        if (!taken[j]) jacobian_directions.push_back(j);
+      }
+      const int widest = static_cast<int>(jacobian_directions.size());
+      if (widest > kMaxTapeWidth) return;
+      tape_stride_ = capacity_for(widest);
+      if (static_cast<long>(program->size()) * tape_stride_ > kMaxTapeEntries) return;
+      tape_jacobian_ = program->plan(jacobian_directions, false);
+      tape_hessian_ = program->plan(hess_inputs_, true);
+      tape_direction_.assign(n, -1);
+      for (int d = 0; d < static_cast<int>(jacobian_directions.size()); ++d) {
+        tape_direction_[jacobian_directions[d]] = d;
+      }
+      tape_ = std::move(program);
+      return;
+    }
+  }
+
+  bool jacobian_from_tape(AdWorkspace& ws, const double* z, double* out, double* jac) const {
+    bool ok = false;
+    with_capacity(tape_stride_, [&](auto c) {
+      constexpr int W = decltype(c)::value;
+      TapeBuffers& b = *ws.tape;
+      if (!tape_->template forward<W>(z, b.values.data(), &tape_jacobian_,
+                                      b.jacobian_tangents.data())) {
+        return;
+      }
+      tape_->outputs(b.values.data(), out);
+      for (int e = 0; e < static_cast<int>(jacobian_pattern_.size()); ++e) {
+        const int node = tape_->output_node(jacobian_pattern_[e].row);
+        jac[e] = node < 0 ? 0.0
+                          : b.jacobian_tangents[static_cast<long>(node) * W +
+                                                tape_direction_[jacobian_pattern_[e].col]];
+      }
+      ok = true;
+    });
+    return ok;
+  }
+
+  // Hessian directions are hess_inputs_ in order, which are also the Jacobian's leading ones.
+  bool hessian_from_tape(AdWorkspace& ws, const double* z, const double* weights,
+                         double* hess) const {
+    bool ok = false;
+    with_capacity(tape_stride_, [&](auto c) {
+      constexpr int W = decltype(c)::value;
+      TapeBuffers& b = *ws.tape;
+      if (!tape_->template forward<W>(z, b.values.data(), &tape_hessian_,
+                                      b.hessian_tangents.data())) {
+        return;
+      }
+      tape_->template adjoints<W>(tape_hessian_, b.values.data(), b.hessian_tangents.data(),
+                                  weights, b.adjoints.data(), b.adjoint_tangents.data());
+      for (int e = 0; e < static_cast<int>(hessian_pattern_.size()); ++e) {
+        const int node = tape_->input_node(hessian_pattern_[e].row);
+        hess[e] = b.adjoint_tangents[static_cast<long>(node) * W +
+                                     tape_direction_[hessian_pattern_[e].col]];
+      }
+      tape_->template clear_inputs<W>(b.adjoints.data(), b.adjoint_tangents.data());
+      ok = true;
+    });
+    return ok;
+  }
+
   template <int C>
   void jacobian_with(FunctionWorkspace& ws, const double* z, double* out, double* jac) const {
     auto& buffers = static_cast<JacobianBuffersOf<C>&>(*static_cast<AdWorkspace&>(ws).jac);
@@ -426,6 +549,10 @@ class AdFunction final : public FunctionImpl {
   int hess_capacity_ = 4;
   int hess_chunk_ = kMaxHessianCapacity;
   std::vector<HessianPass> hess_passes_;
+  std::shared_ptr<const TapeProgram> tape_;  // null: duals only
+  TapePlan tape_jacobian_, tape_hessian_;
+  std::vector<int> tape_direction_;  // per input: its direction in both plans, or -1
+  int tape_stride_ = 4;              // doubles per node in the tape's rows
 };
 
 }  // namespace detail
@@ -433,12 +560,13 @@ class AdFunction final : public FunctionImpl {
 // Wraps f, callable as f(const VecIn<T>&, VecOut<T>&) for every scalar type T, as a
 // VectorFunction with n inputs and m outputs. `name` appears in error messages.
 template <class F>
-VectorFunction make_ad_function(std::string name, int num_inputs, int num_outputs, F f) {
+VectorFunction make_ad_function(std::string name, int num_inputs, int num_outputs, F f,
+                                AdOptions options = {}) {
   if (num_inputs < 0 || num_outputs < 0) {
     throw InputError("function '" + name + "': negative input or output count");
   }
   return VectorFunction(std::make_shared<detail::AdFunction<std::decay_t<F>>>(
-      std::move(name), num_inputs, num_outputs, std::move(f)));
+      std::move(name), num_inputs, num_outputs, std::move(f), options));
 }
 
 }  // namespace dcol::ad

@@ -6,7 +6,9 @@
 // when an output's value or derivative is NaN or Inf, copies the input point into its
 // NonFiniteWatch (shared by every copy of the functor). Finite evaluations only pay a finiteness
 // test of the outputs; recording allocates, which is fine on a path that already failed.
-// Tracing (sparsity detection) is never recorded: it runs at nominal points, not the solver's.
+// Tracing (sparsity detection) and tape recording are never watched: they run at nominal points,
+// not the solver's. The problem-file reader therefore keeps expressions on dual numbers, whose
+// evaluations the watch sees.
 #pragma once
 
 #include <memory>
@@ -19,6 +21,7 @@
 
 #include "dcol/ad/dual.hpp"
 #include "dcol/ad/dual2.hpp"
+#include "dcol/ad/tape.hpp"
 #include "dcol/ad/tracer.hpp"
 #include "dcol/core/types.hpp"
 #include "dcol/io/expression.hpp"
@@ -93,7 +96,7 @@ class WatchedProgram {
   template <class T>
   void operator()(const VecIn<T>& z, VecOut<T>& out) const {
     program_(z, out);
-    if constexpr (!std::is_same_v<T, ad::Tracer>) {
+    if constexpr (!std::is_same_v<T, ad::Tracer> && !std::is_same_v<T, ad::TapeVar>) {
       for (Index i = 0; i < out.size(); ++i) {
         if (detail::all_finite(out[i])) continue;
         std::vector<double> point(static_cast<std::size_t>(z.size()));

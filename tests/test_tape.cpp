@@ -1,0 +1,203 @@
+// Recorded tapes: derivatives from the tape agree with the dual numbers (themselves checked
+// against finite differences in test_ad.cpp) on every operation, on Eigen code and on the shuttle
+// model; guards send points across a recorded branch to the duals; value() disables the tape.
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <random>
+
+#include "dcol/ad/function.hpp"
+#include "dcol/ad/value.hpp"
+#include "dcol/models/shuttle_arm.hpp"
+
+namespace {
+
+using dcol::VecIn;
+using dcol::VecOut;
+using dcol::ad::AdOptions;
+using dcol::ad::VectorFunction;
+
+// Every operation the tape records, with constants on either side.
+struct AllOperations {
+  template <class T>
+  void operator()(const VecIn<T>& z, VecOut<T>& out) const {
+    using std::acos;
+    using std::asin;
+    using std::atan;
+    using std::atan2;
+    using std::cos;
+    using std::cosh;
+    using std::exp;
+    using std::log;
+    using std::pow;
+    using std::sin;
+    using std::sinh;
+    using std::sqrt;
+    using std::tan;
+    using std::tanh;
+    const T a = z[0], b = z[1], c = z[2], d = z[3], e = z[4];
+    out[0] = a * b + sin(c) * exp(d) - b / (2.0 + a * a) + 0.0 * e;
+    out[1] = sqrt(1.0 + c * c) * log(2.0 + b * b) + pow(a * a + 1.0, 1.5) - 3.0 / (1.0 + d * d);
+    out[2] = atan2(a, b + 3.0) + tanh(c * d) + asin(0.3 * a) + acos(0.2 * d) + atan(b * c);
+    out[3] = sinh(0.5 * a) * cosh(0.3 * b) + tan(0.4 * c) + pow(2.0, d) + pow(1.5 + a * a, b);
+    out[4] = atan2(2.0, a * e + 3.0) + atan2(b * c, -1.5) + 1.0 * (a - 0.0) - (0.0 - e);
+    T acc = a;
+    acc += b;
+    acc -= 0.5 * c;
+    acc *= d;
+    acc /= (2.0 + b * b);
+    acc = -acc * -1.0 + abs(e) * c + (e * e) / e + (a / 4.0) * (c - c);
+    out[5] = acc - (1.0 - a) + (2.0 * b) / 3.0 + floor(3.0 * a) * b;
+    out[6] = 4.0;  // constant
+    out[7] = e;    // an input
+  }
+};
+
+// Branches on its input: the tape records the branch it saw and must not be used on the other.
+struct Branching {
+  template <class T>
+  void operator()(const VecIn<T>& z, VecOut<T>& out) const {
+    out[0] = z[0] > 0.0 ? z[0] * z[0] * z[1] : -z[0] * z[0] * z[0] * z[1];
+    using std::max;
+    out[1] = max(z[0], z[1]) * z[1];
+  }
+};
+
+// Reads plain values, as the analytic distances do: no tape.
+struct ReadsValues {
+  template <class T>
+  void operator()(const VecIn<T>& z, VecOut<T>& out) const {
+    using dcol::ad::value;
+    out[0] = value(z[0]) > 0.0 ? z[0] * z[1] : z[1] * z[1];
+  }
+};
+
+// Eigen code with a decomposition, as models use it.
+struct EigenCode {
+  template <class T>
+  void operator()(const VecIn<T>& z, VecOut<T>& out) const {
+    Eigen::Matrix<T, 3, 3> A;
+    A << 4.0 + z[0] * z[0], z[1], 0.0, z[1], 3.0 + sin(z[2]), z[0] * z[2], 0.0, z[0] * z[2],
+        5.0 + z[3] * z[3];
+    Eigen::Matrix<T, 3, 1> rhs(z[3], z[1] * z[2], 1.0);
+    const Eigen::Matrix<T, 3, 1> x = A.ldlt().solve(rhs);
+    for (int i = 0; i < 3; ++i) out[i] = x[i];
+  }
+};
+
+struct ShuttlePoint {
+  dcol::models::ShuttleArm arm;
+  template <class T>
+  void operator()(const VecIn<T>& z, VecOut<T>& out) const {
+    const VecIn<T> x(z.data(), 12), u(z.data() + 12, 3), p(z.data() + 15, 0);
+    arm(x, u, p, z[15], out);
+  }
+};
+
+// Compares Jacobian and Hessian of the taped function with the duals-only one at z.
+void expect_same_derivatives(const VectorFunction& taped, const VectorFunction& duals,
+                             const Eigen::VectorXd& z, const Eigen::VectorXd& weights,
+                             double tolerance) {
+  ASSERT_EQ(taped.jacobian_pattern().size(), duals.jacobian_pattern().size());
+  ASSERT_EQ(taped.hessian_pattern().size(), duals.hessian_pattern().size());
+  auto wt = taped.make_workspace();
+  auto wd = duals.make_workspace();
+  const int m = taped.num_outputs();
+  Eigen::VectorXd out_t(m), out_d(m);
+  Eigen::VectorXd jac_t(taped.jacobian_pattern().size()), jac_d(jac_t.size());
+  taped.jacobian(wt, z.data(), out_t.data(), jac_t.data());
+  duals.jacobian(wd, z.data(), out_d.data(), jac_d.data());
+  const double jscale = 1.0 + jac_d.lpNorm<Eigen::Infinity>();
+  for (int i = 0; i < m; ++i) EXPECT_NEAR(out_t[i], out_d[i], tolerance * (1 + std::abs(out_d[i])));
+  for (Eigen::Index e = 0; e < jac_t.size(); ++e) {
+    EXPECT_NEAR(jac_t[e], jac_d[e], tolerance * jscale) << "Jacobian entry " << e;
+  }
+  Eigen::VectorXd hess_t(taped.hessian_pattern().size()), hess_d(hess_t.size());
+  taped.hessian(wt, z.data(), weights.data(), hess_t.data());
+  duals.hessian(wd, z.data(), weights.data(), hess_d.data());
+  const double hscale = 1.0 + hess_d.lpNorm<Eigen::Infinity>();
+  for (Eigen::Index e = 0; e < hess_t.size(); ++e) {
+    EXPECT_NEAR(hess_t[e], hess_d[e], tolerance * hscale)
+        << "Hessian entry " << e << " (" << taped.hessian_pattern()[e].row << ", "
+        << taped.hessian_pattern()[e].col << ")";
+  }
+}
+
+template <class F>
+std::pair<VectorFunction, VectorFunction> both(const char* name, int n, int m, F f) {
+  return {dcol::ad::make_ad_function(name, n, m, f),
+          dcol::ad::make_ad_function(name, n, m, f, AdOptions{false})};
+}
+
+TEST(Tape, EveryOperationAgreesWithDuals) {
+  const auto [taped, duals] = both("all", 5, 8, AllOperations{});
+  ASSERT_TRUE(taped.taped());
+  EXPECT_FALSE(duals.taped());
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-0.9, 0.9);
+  for (int trial = 0; trial < 20; ++trial) {
+    Eigen::VectorXd z(5), w(8);
+    for (int i = 0; i < 5; ++i) z[i] = u(rng);
+    if (std::abs(z[4]) < 0.05) z[4] = 0.3;  // abs and e / e away from their kinks
+    for (int i = 0; i < 8; ++i) w[i] = u(rng);
+    expect_same_derivatives(taped, duals, z, w, 1e-12);
+  }
+}
+
+TEST(Tape, EigenDecompositionAgreesWithDuals) {
+  const auto [taped, duals] = both("eigen", 4, 3, EigenCode{});
+  ASSERT_TRUE(taped.taped());
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.5, 1.5);
+  for (int trial = 0; trial < 10; ++trial) {
+    Eigen::VectorXd z(4), w(3);
+    for (int i = 0; i < 4; ++i) z[i] = u(rng);
+    for (int i = 0; i < 3; ++i) w[i] = u(rng);
+    expect_same_derivatives(taped, duals, z, w, 1e-12);
+  }
+}
+
+TEST(Tape, PointsAcrossARecordedBranchUseTheDuals) {
+  const auto [taped, duals] = both("branching", 2, 2, Branching{});
+  ASSERT_TRUE(taped.taped());
+  // Both signs of z0 and both orders of max's arguments, whichever the tape saw.
+  for (const Eigen::Vector2d& z : {Eigen::Vector2d(0.8, 0.3), Eigen::Vector2d(-0.8, 0.3),
+                                   Eigen::Vector2d(0.2, 0.9), Eigen::Vector2d(-0.5, -0.9)}) {
+    expect_same_derivatives(taped, duals, z, Eigen::Vector2d(0.7, -1.3), 1e-13);
+    auto ws = taped.make_workspace();
+    Eigen::Vector2d out;
+    Eigen::VectorXd jac(taped.jacobian_pattern().size());
+    taped.jacobian(ws, z.data(), out.data(), jac.data());
+    // d out0 / d z0 from the branch z actually takes.
+    const double expected = z[0] > 0 ? 2 * z[0] * z[1] : -3 * z[0] * z[0] * z[1];
+    EXPECT_NEAR(jac[0], expected, 1e-13);
+  }
+}
+
+TEST(Tape, FunctionsThatReadValuesAreNotTaped) {
+  const auto [taped, duals] = both("reads", 2, 1, ReadsValues{});
+  EXPECT_FALSE(taped.taped());
+  expect_same_derivatives(taped, duals, Eigen::Vector2d(0.4, -0.6), Eigen::VectorXd::Ones(1), 0.0);
+}
+
+TEST(Tape, ShuttleModelAgreesWithDuals) {
+  const auto [taped, duals] = both("shuttle_arm", 16, 12, ShuttlePoint{dcol::models::ShuttleArm()});
+  ASSERT_TRUE(taped.taped());
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> angle(-0.4, 0.4), rate(-0.05, 0.05), torque(-700, 700);
+  for (int trial = 0; trial < 10; ++trial) {
+    Eigen::VectorXd z(16), w(12);
+    for (int i = 0; i < 3; ++i) z[i] = angle(rng);
+    z[3] = 0.9 + angle(rng);
+    z[4] = 0.5 + angle(rng);
+    z[5] = 2.0 + angle(rng);
+    for (int i = 6; i < 12; ++i) z[i] = rate(rng);
+    for (int i = 12; i < 15; ++i) z[i] = torque(rng);
+    z[15] = 10.0;
+    for (int i = 0; i < 12; ++i) w[i] = angle(rng);
+    expect_same_derivatives(taped, duals, z, w, 1e-11);
+  }
+}
+
+}  // namespace

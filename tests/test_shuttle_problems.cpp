@@ -85,12 +85,14 @@ TEST(ShuttleWall, DerivativesMatchFiniteDifferences) {
 
 // Table 1: minimum energy at t_f = 100 s on 23 intervals (24 grid points), q3(0) from 2.205 down
 // to 1.9, each member warm-started from its neighbour. The references are this route's optima
-// (a regression check: another route may reach other local optima; see the README).
+// (a regression check: another route may reach other local optima; see the README). The cold
+// first member is sensitive to the last bits of the derivatives: the Hessian's evaluation order
+// alone moves it between neighbouring optima, and the warm starts carry that down the family.
 TEST(ShuttleTable1, FamilyConvergesToTheStoredOptima) {
   const ShuttleArm arm;
-  const double reference[11] = {5.2835953e7, 5.2850446e7, 5.2879860e7, 5.3724262e7,
-                                5.4596437e7, 5.5564804e7, 5.6562734e7, 5.7448851e7,
-                                5.7732201e7, 5.7795780e7, 5.7291176e7};
+  const double reference[11] = {5.3070345e7, 5.3084951e7, 5.3114747e7, 5.3997591e7,
+                                5.5008762e7, 5.6067364e7, 5.6895322e7, 5.7291326e7,
+                                5.7334521e7, 5.7336167e7, 5.7291176e7};
   dcol::solution::Solution previous;
   auto options = grid(23);
   options.verify_by_simulation = false;

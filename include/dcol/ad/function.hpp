@@ -190,8 +190,8 @@ struct TapeBuffers {
         jacobian_tangents(static_cast<long>(nodes) * stride, 0.0),
         hessian_tangents(static_cast<long>(nodes) * stride, 0.0),
         adjoints(nodes, 0.0),
-        adjoint_tangents(static_cast<long>(nodes) * stride, 0.0) {}
-  std::vector<double> values, jacobian_tangents, hessian_tangents, adjoints, adjoint_tangents;
+        hessian_half(static_cast<long>(stride) * stride, 0.0) {}
+  std::vector<double> values, jacobian_tangents, hessian_tangents, adjoints, hessian_half;
 };
 
 class AdWorkspace : public FunctionWorkspace {
@@ -424,8 +424,8 @@ class AdFunction final : public FunctionImpl {
       if (widest > kMaxTapeWidth) return;
       tape_stride_ = capacity_for(widest);
       if (static_cast<long>(program->size()) * tape_stride_ > kMaxTapeEntries) return;
-      tape_jacobian_ = program->plan(jacobian_directions, false);
-      tape_hessian_ = program->plan(hess_inputs_, true);
+      tape_jacobian_ = program->plan(jacobian_directions);
+      tape_hessian_ = program->plan(hess_inputs_);
       tape_direction_.assign(n, -1);
       for (int d = 0; d < static_cast<int>(jacobian_directions.size()); ++d) {
         tape_direction_[jacobian_directions[d]] = d;
@@ -467,14 +467,14 @@ class AdFunction final : public FunctionImpl {
                                       b.hessian_tangents.data())) {
         return;
       }
-      tape_->template adjoints<W>(tape_hessian_, b.values.data(), b.hessian_tangents.data(),
-                                  weights, b.adjoints.data(), b.adjoint_tangents.data());
+      double* half = b.hessian_half.data();
+      tape_->template hessian<W>(tape_hessian_, b.values.data(), b.hessian_tangents.data(), weights,
+                                 b.adjoints.data(), half);
       for (int e = 0; e < static_cast<int>(hessian_pattern_.size()); ++e) {
-        const int node = tape_->input_node(hessian_pattern_[e].row);
-        hess[e] = b.adjoint_tangents[static_cast<long>(node) * W +
-                                     tape_direction_[hessian_pattern_[e].col]];
+        const int r = tape_direction_[hessian_pattern_[e].row];
+        const int c = tape_direction_[hessian_pattern_[e].col];
+        hess[e] = half[r * W + c] + half[c * W + r];
       }
-      tape_->template clear_inputs<W>(b.adjoints.data(), b.adjoint_tangents.data());
       ok = true;
     });
     return ok;

@@ -1,13 +1,13 @@
 // TapeProgram: a recorded tape (tape.hpp) made ready for evaluation: the nodes no output needs are
-// dropped, and for a chosen set of derivative directions each node knows the range of directions
-// its tangent can be nonzero in. It evaluates
-//   values       the function at a point, and whether every guard holds there;
-//   tangents     each node's derivatives along the directions (forward mode: the Jacobian);
-//   adjoints     the reverse sweep of a weighted sum of the outputs together with the adjoints'
-//                own tangents (forward over reverse: the Hessian's rows, in one sweep).
+// dropped, the rest ordered in runs of one operation, and for a chosen set of derivative
+// directions each node knows the range of directions its tangent can be nonzero in. It evaluates
+//   forward      the values at a point, whether every guard holds there, and each node's
+//                derivatives along the directions (forward mode: the Jacobian);
+//   hessian      the Hessian of a weighted sum of the outputs: first-order adjoints by a reverse
+//                sweep, then every nonlinear node's second partials in its operands' tangents.
 // The caller owns the arrays (TapeBuffers), so evaluation allocates nothing. Arrays of tangents
-// hold one row of `width` doubles per node; a node only ever writes inside its range, so entries
-// outside it stay zero and an operation may read its operands over its own, wider range.
+// hold one row of W doubles per node (W >= the plan's width, a compile-time constant so that the
+// row loops have fixed length); entries outside a node's range are zero.
 #pragma once
 
 #include <algorithm>
@@ -21,9 +21,13 @@ namespace dcol::ad {
 // Direction ranges [lo, hi) per node; empty when lo >= hi.
 struct TapePlan {
   int width = 0;
-  std::vector<int> direction_of_node;       // input nodes only, -1 elsewhere
-  std::vector<int> lo, hi;                  // tangent support
-  std::vector<int> adjoint_lo, adjoint_hi;  // support of the adjoint's tangent (Hessian plans)
+  std::vector<int> direction_of_node;  // input nodes only, -1 elsewhere
+  std::vector<int> lo, hi;             // tangent support
+  // Rows are computed over [window, window + kNarrow) for nodes whose support fits one, and over
+  // the whole row otherwise: fixed-length loops either way.
+  static constexpr int kNarrow = 4;
+  std::vector<int> window;
+  std::vector<char> narrow;
 };
 
 class TapeProgram {
@@ -87,9 +91,8 @@ class TapeProgram {
   int input_node(int i) const { return input_node_[i]; }
   int output_node(int i) const { return output_node_[i]; }
 
-  // The plan for tangents along `directions` (input indices, direction d is directions[d]), with
-  // adjoint supports when `second_order`.
-  TapePlan plan(const std::vector<int>& directions, bool second_order) const {
+  // The plan for tangents along `directions` (input indices, direction d is directions[d]).
+  TapePlan plan(const std::vector<int>& directions) const {
     TapePlan p;
     const int count = size();
     p.width = static_cast<int>(directions.size());
@@ -116,26 +119,12 @@ class TapeProgram {
       if (node.a >= 0) unite(p.lo[k], p.hi[k], p.lo[node.a], p.hi[node.a]);
       if (node.b >= 0) unite(p.lo[k], p.hi[k], p.lo[node.b], p.hi[node.b]);
     }
-    if (!second_order) return p;
-    p.adjoint_lo.assign(count, p.width);
-    p.adjoint_hi.assign(count, 0);
-    for (int k = count - 1; k >= 0; --k) {
-      const TapeNode& node = nodes_[k];
-      if (node.op == TapeOp::kInput || node.op == TapeOp::kFloor || node.op == TapeOp::kCeil) {
-        continue;
-      }
-      const int zlo = p.adjoint_lo[k], zhi = p.adjoint_hi[k];
-      const bool curved = nonlinear(node.op);
-      for (const int operand : {node.a, node.b}) {
-        if (operand < 0) continue;
-        unite(p.adjoint_lo[operand], p.adjoint_hi[operand], zlo, zhi);
-        if (!curved) continue;
-        // The second derivatives of a nonlinear operation bring in its operands' tangents.
-        if (node.a >= 0)
-          unite(p.adjoint_lo[operand], p.adjoint_hi[operand], p.lo[node.a], p.hi[node.a]);
-        if (node.b >= 0)
-          unite(p.adjoint_lo[operand], p.adjoint_hi[operand], p.lo[node.b], p.hi[node.b]);
-      }
+    p.window.assign(count, 0);
+    p.narrow.assign(count, 0);
+    for (int k = 0; k < count; ++k) {
+      if (p.hi[k] - p.lo[k] > TapePlan::kNarrow) continue;
+      p.narrow[k] = 1;
+      p.window[k] = std::max(0, std::min(p.lo[k], p.width - TapePlan::kNarrow));
     }
     return p;
   }
@@ -162,7 +151,7 @@ class TapeProgram {
             if (plan == nullptr) continue;
             double* tz = row<W>(t, k);
             const double *ta = row<W>(t, n.a), *tb = row<W>(t, n.b);
-            for (int i = 0; i < W; ++i) tz[i] = ta[i] + tb[i];
+            for_row<W>(*plan, k, [&](int i) { tz[i] = ta[i] + tb[i]; });
           }
           break;
         case TapeOp::kSub:
@@ -172,7 +161,7 @@ class TapeProgram {
             if (plan == nullptr) continue;
             double* tz = row<W>(t, k);
             const double *ta = row<W>(t, n.a), *tb = row<W>(t, n.b);
-            for (int i = 0; i < W; ++i) tz[i] = ta[i] - tb[i];
+            for_row<W>(*plan, k, [&](int i) { tz[i] = ta[i] - tb[i]; });
           }
           break;
         case TapeOp::kMul:
@@ -183,7 +172,7 @@ class TapeProgram {
             if (plan == nullptr) continue;
             double* tz = row<W>(t, k);
             const double *ta = row<W>(t, n.a), *tb = row<W>(t, n.b);
-            for (int i = 0; i < W; ++i) tz[i] = vb * ta[i] + va * tb[i];
+            for_row<W>(*plan, k, [&](int i) { tz[i] = vb * ta[i] + va * tb[i]; });
           }
           break;
         case TapeOp::kAddConst:
@@ -193,7 +182,7 @@ class TapeProgram {
             if (plan == nullptr) continue;
             double* tz = row<W>(t, k);
             const double* ta = row<W>(t, n.a);
-            for (int i = 0; i < W; ++i) tz[i] = ta[i];
+            for_row<W>(*plan, k, [&](int i) { tz[i] = ta[i]; });
           }
           break;
         case TapeOp::kMulConst:
@@ -203,7 +192,7 @@ class TapeProgram {
             if (plan == nullptr) continue;
             double* tz = row<W>(t, k);
             const double* ta = row<W>(t, n.a);
-            for (int i = 0; i < W; ++i) tz[i] = n.c * ta[i];
+            for_row<W>(*plan, k, [&](int i) { tz[i] = n.c * ta[i]; });
           }
           break;
         default:
@@ -215,9 +204,9 @@ class TapeProgram {
             double* tz = row<W>(t, k);
             const double* ta = n.a >= 0 ? row<W>(t, n.a) : nullptr;
             const double* tb = n.b >= 0 ? row<W>(t, n.b) : nullptr;
-            for (int i = 0; i < W; ++i) {
+            for_row<W>(*plan, k, [&](int i) {
               tz[i] = (ta != nullptr ? d.a * ta[i] : 0.0) + (tb != nullptr ? d.b * tb[i] : 0.0);
-            }
+            });
           }
       }
     }
@@ -230,13 +219,18 @@ class TapeProgram {
     }
   }
 
-  // The reverse sweep of sum_i weights[i] out_i from the values v and tangents t of forward<W>
-  // with a second-order plan: adjoints abar and their tangents adot (rows of W). Both must be
-  // zero on entry; the sweep leaves them zero except at the input nodes, where the Hessian's
-  // entry (input r, direction d) is adot[input_node(r) * W + d]. clear_inputs<W> restores zeros.
+  // The Hessian of sum_i weights[i] out_i from the values v and tangents t of forward<W>: a
+  // reverse sweep of the first-order adjoints abar (size() doubles), and at every nonlinear node
+  // its adjoint times its second partials applied to its operands' tangents,
+  //   H = sum_k abar_k sum_{p, q operands of k} d2 phi_k / dp dq  t_p t_q^T.
+  // A node's tangents are narrow when it depends on few inputs, so each term costs the product
+  // of its operands' ranges. Accumulated as one half G (W x W), H = G + G^T.
   template <int W>
-  void adjoints(const TapePlan& plan, const double* v, const double* t, const double* weights,
-                double* abar, double* adot) const {
+  void hessian(const TapePlan& plan, const double* v, const double* t, const double* weights,
+               double* abar, double* half) const {
+    const int count = size();
+    for (int k = 0; k < count; ++k) abar[k] = 0.0;
+    for (int i = 0; i < W * W; ++i) half[i] = 0.0;
     for (int i = 0; i < num_outputs(); ++i) {
       if (output_node_[i] >= 0) abar[output_node_[i]] += weights[i];
     }
@@ -245,68 +239,45 @@ class TapeProgram {
       for (int k = run->end - 1; k >= run->begin; --k) {
         const TapeNode& n = nodes_[k];
         const double az = abar[k];
-        constexpr int zlo = 0, zhi = W;
-        double* dz = row<W>(adot, k);
-        double* da = n.a >= 0 ? row<W>(adot, n.a) : nullptr;
-        double* db = n.b >= 0 ? row<W>(adot, n.b) : nullptr;
+        if (az == 0.0) continue;
         switch (run->op) {
           case TapeOp::kAdd:
             abar[n.a] += az;
             abar[n.b] += az;
-            for (int i = zlo; i < zhi; ++i) {
-              da[i] += dz[i];
-              db[i] += dz[i];
-            }
             break;
           case TapeOp::kSub:
             abar[n.a] += az;
             abar[n.b] -= az;
-            for (int i = zlo; i < zhi; ++i) {
-              da[i] += dz[i];
-              db[i] -= dz[i];
-            }
             break;
           case TapeOp::kAddConst:
             abar[n.a] += az;
-            for (int i = zlo; i < zhi; ++i) da[i] += dz[i];
             break;
           case TapeOp::kMulConst:
             abar[n.a] += az * n.c;
-            for (int i = zlo; i < zhi; ++i) da[i] += n.c * dz[i];
             break;
-          case TapeOp::kMul: {
-            const double va = v[n.a], vb = v[n.b];
-            abar[n.a] += az * vb;
-            abar[n.b] += az * va;
-            for (int i = zlo; i < zhi; ++i) {
-              da[i] += vb * dz[i];
-              db[i] += va * dz[i];
-            }
-            if (az != 0.0) {
-              const double *ta = row<W>(t, n.a), *tb = row<W>(t, n.b);
-              for (int i = plan.lo[n.b]; i < plan.hi[n.b]; ++i) da[i] += az * tb[i];
-              for (int i = plan.lo[n.a]; i < plan.hi[n.a]; ++i) db[i] += az * ta[i];
-            }
+          case TapeOp::kNeg:
+          case TapeOp::kConstMinus:
+            abar[n.a] -= az;
             break;
-          }
+          case TapeOp::kMul:
+            abar[n.a] += az * v[n.b];
+            abar[n.b] += az * v[n.a];
+            outer<W>(plan, az, n.a, n.b, t, half);
+            break;
           case TapeOp::kFloor:
           case TapeOp::kCeil:
             break;
-          default:
-            reverse_general<W>(plan, n, k, v, t, abar, adot);
+          default: {
+            const Partials d = partials(n, v, k);
+            if (n.a >= 0) abar[n.a] += az * d.a;
+            if (n.b >= 0) abar[n.b] += az * d.b;
+            if (!nonlinear(n.op)) break;
+            if (n.a >= 0) outer<W>(plan, 0.5 * az * d.aa, n.a, n.a, t, half);
+            if (n.b >= 0) outer<W>(plan, 0.5 * az * d.bb, n.b, n.b, t, half);
+            if (n.a >= 0 && n.b >= 0) outer<W>(plan, az * d.ab, n.a, n.b, t, half);
+          }
         }
-        abar[k] = 0.0;
-        for (int i = zlo; i < zhi; ++i) dz[i] = 0.0;
       }
-    }
-  }
-
-  template <int W>
-  void clear_inputs(double* abar, double* adot) const {
-    for (int node : input_node_) {
-      abar[node] = 0.0;
-      double* r = row<W>(adot, node);
-      for (int i = 0; i < W; ++i) r[i] = 0.0;
     }
   }
 
@@ -416,37 +387,29 @@ class TapeProgram {
     return 0.0;
   }
 
-  // The reverse step of any operation through its first and second partials.
+  // op(i) over the entries of node k's row that the plan computes (see TapePlan::window).
+  template <int W, class Op>
+  static void for_row(const TapePlan& plan, int k, Op op) {
+    if (plan.narrow[k]) {
+      const int from = plan.window[k];
+      for (int i = from; i < from + TapePlan::kNarrow; ++i) op(i);
+    } else {
+      for (int i = 0; i < W; ++i) op(i);
+    }
+  }
+
+  // half += s * t_p t_q^T over the operands' ranges.
   template <int W>
-  void reverse_general(const TapePlan& plan, const TapeNode& n, int k, const double* v,
-                       const double* t, double* abar, double* adot) const {
-    const double az = abar[k];
-    constexpr int zlo = 0, zhi = W;
-    const double* dz = row<W>(adot, k);
-    double* da = n.a >= 0 ? row<W>(adot, n.a) : nullptr;
-    double* db = n.b >= 0 ? row<W>(adot, n.b) : nullptr;
-    const Partials d = partials(n, v, k);
-    if (da != nullptr) {
-      abar[n.a] += az * d.a;
-      for (int i = zlo; i < zhi; ++i) da[i] += d.a * dz[i];
+  static void outer(const TapePlan& plan, double s, int p, int q, const double* t, double* half) {
+    if (s == 0.0) return;
+    const double* tp = row<W>(t, p);
+    const double* tq = row<W>(t, q);
+    const int qlo = plan.lo[q], qhi = plan.hi[q];
+    for (int i = plan.lo[p]; i < plan.hi[p]; ++i) {
+      const double si = s * tp[i];
+      double* h = half + i * W;
+      for (int j = qlo; j < qhi; ++j) h[j] += si * tq[j];
     }
-    if (db != nullptr) {
-      abar[n.b] += az * d.b;
-      for (int i = zlo; i < zhi; ++i) db[i] += d.b * dz[i];
-    }
-    if (az == 0.0 || !nonlinear(n.op)) return;
-    const double* ta = n.a >= 0 ? row<W>(t, n.a) : nullptr;
-    const double* tb = n.b >= 0 ? row<W>(t, n.b) : nullptr;
-    // The adjoint's tangent gains az times the second partials applied to the operand tangents.
-    auto add = [&](double* target, const double* tangent, int operand, double second) {
-      if (target == nullptr || tangent == nullptr) return;
-      const double s = az * second;
-      for (int i = plan.lo[operand]; i < plan.hi[operand]; ++i) target[i] += s * tangent[i];
-    };
-    add(da, ta, n.a, d.aa);
-    add(da, tb, n.b, d.ab);
-    add(db, ta, n.a, d.ab);
-    add(db, tb, n.b, d.bb);
   }
 
   // First and second partial derivatives of a node with respect to its operands a and b.

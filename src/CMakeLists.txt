@@ -54,7 +54,7 @@ target_include_directories(dcol PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(dcol PUBLIC cxx_std_17)
 target_link_libraries(dcol
-  PUBLIC Eigen3::Eigen
+  PUBLIC Eigen3::Eigen Threads::Threads
   PRIVATE dcol_warnings PkgConfig::IPOPT yaml-cpp Boost::headers)
 # FCL stays private: no public header includes it (geometry/fcl_distance.hpp is a pimpl).
 target_link_libraries(dcol PRIVATE fcl)

@@ -225,6 +225,7 @@ namespace {
 
 solution::Solution run(Transcription& nlp, const SolveOptions& options,
                        const nlp::StartPoint& start, double setup_seconds) {
+  if (options.threads != 1) nlp.set_threads(options.threads);
   nlp::IpoptSolver solver(options.solver);
   if (options.callback) solver.set_callback(options.callback);
   const nlp::SolveResult result = solver.solve(nlp, start);

@@ -9,6 +9,7 @@ endfunction()
 
 dcol_add_test(ad)
 dcol_add_test(tape)
+dcol_add_test(thread_pool)
 dcol_add_test(seed_return_function)
 dcol_add_test(seed_obstacles)
 dcol_add_test(spatial)

@@ -225,6 +225,22 @@ TEST(CliSolve, OverridesReachTheSolve) {
               HasSubstr("--scheme: unknown scheme 'simpson'"));
 }
 
+TEST(CliSolve, ThreadsChangeNothingButTheSpeed) {
+  const std::string dir = temp_dir("threads");
+  for (const std::string threads : {"1", "3"}) {
+    const CliRun r = run({"solve", problem("brachistochrone.yaml"), "-o", dir + "/" + threads, "-q",
+                          "--no-plots", "--threads", threads});
+    ASSERT_EQ(r.code, 0) << r.err;
+  }
+  const auto one = dcol::solution::read_json(dir + "/1/result.json");
+  const auto three = dcol::solution::read_json(dir + "/3/result.json");
+  EXPECT_EQ(one.iterations, three.iterations);
+  EXPECT_EQ(one.objective, three.objective);
+  EXPECT_TRUE(one.nlp.x == three.nlp.x);
+  EXPECT_THAT(run({"solve", "a.yaml", "--threads", "-1"}).err,
+              HasSubstr("option --threads needs an integer between 0 and 1024, got '-1'"));
+}
+
 TEST(CliSolve, NotConvergedExitsWithOneAndStillWrites) {
   const std::string dir = temp_dir("maxiter");
   const CliRun r = run({"solve", problem("brachistochrone.yaml"), "-o", dir, "-q", "--no-plots",

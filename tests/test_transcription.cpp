@@ -217,6 +217,77 @@ INSTANTIATE_TEST_SUITE_P(AllSchemes, DerivativeCheck,
                          ::testing::Values(Scheme::kTrapezoidal, Scheme::kHermiteSimpsonSeparated,
                                            Scheme::kHermiteSimpsonCompressed));
 
+// Every value the NLP hands the solver, bitwise, at one point.
+struct Evaluation {
+  double f = 0.0;
+  std::vector<double> grad, g, jac, hess;
+  bool operator==(const Evaluation& o) const {
+    return f == o.f && grad == o.grad && g == o.g && jac == o.jac && hess == o.hess;
+  }
+};
+
+Evaluation evaluate(Transcription& nlp, const VectorXd& x, const VectorXd& lambda) {
+  Evaluation e;
+  e.grad.resize(nlp.num_variables());
+  e.g.resize(nlp.num_constraints());
+  e.jac.resize(nlp.jacobian_pattern().size());
+  e.hess.resize(nlp.hessian_pattern().size());
+  EXPECT_TRUE(nlp.objective(x.data(), e.f));
+  EXPECT_TRUE(nlp.gradient(x.data(), e.grad.data()));
+  EXPECT_TRUE(nlp.constraints(x.data(), e.g.data()));
+  EXPECT_TRUE(nlp.jacobian(x.data(), e.jac.data()));
+  EXPECT_TRUE(nlp.hessian(x.data(), 0.7, lambda.data(), e.hess.data()));
+  return e;
+}
+
+TEST(Threads, ValuesDoNotDependOnTheNumberOfThreads) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (const Scheme scheme : {Scheme::kTrapezoidal, Scheme::kHermiteSimpsonSeparated,
+                              Scheme::kHermiteSimpsonCompressed}) {
+    for (auto& c : all_problems()) {
+      SCOPED_TRACE(c.name + " / " + dcol::transcription::to_string(scheme));
+      Transcription serial(c.problem, PhaseGrid{scheme, Mesh::uniform(17)});
+      Transcription parallel(c.problem, PhaseGrid{scheme, Mesh::uniform(17)});
+      parallel.set_threads(3);
+      ASSERT_EQ(serial.threads(), 1);
+      ASSERT_EQ(parallel.threads(), 3);
+      VectorXd x = serial.initial_point();
+      for (int i = 0; i < x.size(); ++i) x[i] += 0.2 * unit(rng);
+      for (const auto& pl : serial.layout().phases) {
+        if (pl.tf >= 0) x[pl.tf] = std::abs(x[pl.tf]) + 1.5;
+      }
+      VectorXd lambda(serial.num_constraints());
+      for (int i = 0; i < lambda.size(); ++i) lambda[i] = unit(rng);
+      // Twice, so that the parallel evaluation also runs on reused workspaces.
+      for (int repeat = 0; repeat < 2; ++repeat) {
+        EXPECT_TRUE(evaluate(serial, x, lambda) == evaluate(parallel, x, lambda));
+        x *= 1.01;
+      }
+    }
+  }
+}
+
+TEST(Threads, AFailingPointIsReportedAsInSerial) {
+  // A NaN at one node: the message names the same point whether the points run in one thread or
+  // in several.
+  dcol::ocp::Problem problem = dcol::models::brachistochrone();
+  Transcription serial(problem, PhaseGrid{Scheme::kHermiteSimpsonSeparated, Mesh::uniform(30)});
+  Transcription parallel(problem, PhaseGrid{Scheme::kHermiteSimpsonSeparated, Mesh::uniform(30)});
+  parallel.set_threads(2);
+  VectorXd x = serial.initial_point();
+  const auto& pl = serial.layout().phases[0];
+  // The control (every dynamics output depends on it) at two nodes.
+  x[pl.node[7] + pl.num_states] = std::nan("");
+  x[pl.node[21] + pl.num_states] = std::nan("");
+  VectorXd g(serial.num_constraints());
+  ASSERT_FALSE(serial.constraints(x.data(), g.data()));
+  ASSERT_FALSE(parallel.constraints(x.data(), g.data()));
+  EXPECT_EQ(serial.last_error(), parallel.last_error());
+  EXPECT_NE(serial.last_error().find("node 7"), std::string::npos) << serial.last_error();
+  EXPECT_THROW(parallel.set_threads(-1), dcol::InputError);
+}
+
 TEST(Layout, SizesFollowTheScheme) {
   const auto problem = dcol::models::brachistochrone();
   for (Scheme s : {Scheme::kTrapezoidal, Scheme::kHermiteSimpsonSeparated,

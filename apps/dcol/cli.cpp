@@ -64,6 +64,8 @@ const char* const kSolveHelp =
     "  --tolerance TOL         Ipopt's convergence tolerance (solver.tolerance)\n"
     "  --max-iterations N      at most N Ipopt iterations (solver.max_iterations)\n"
     "  --ipopt NAME=VALUE      any Ipopt option; repeatable; overrides solver.ipopt\n"
+    "  --threads N             evaluate the grid points' functions in N threads per process\n"
+    "                          (0: one per core; default: the cores shared among the jobs)\n"
     "  --no-plots              write the data but no plots\n"
     "  -q, --quiet             no progress lines or notes on stderr (errors still appear)\n"
     "  -v, --verbose           also describe the problem and the options before solving\n"
@@ -260,6 +262,8 @@ bool override_option(const std::string& a, Arguments& args, Overrides& o) {
     o.tolerance = args.number();
   } else if (a == "--max-iterations") {
     o.max_iterations = args.integer(0, 100000000);
+  } else if (a == "--threads") {
+    o.threads = args.integer(0, 1024);
   } else if (a == "--ipopt") {
     const std::string v = args.value();
     const std::size_t eq = v.find('=');
@@ -296,8 +300,9 @@ int parse_solve(Arguments& args, std::ostream& out, std::ostream& err) {
   SolveArgs s;
   bool help = false;
   const std::vector<std::string> known = {
-      "--output",   "--scheme", "--intervals", "--tolerance", "--max-iterations", "--ipopt",
-      "--no-plots", "--jobs",   "--members",   "--quiet",     "--verbose",        "--help"};
+      "--output", "--scheme",  "--intervals", "--tolerance", "--max-iterations",
+      "--ipopt",  "--threads", "--no-plots",  "--jobs",      "--members",
+      "--quiet",  "--verbose", "--help"};
   while (!args.done()) {
     const std::string a = args.next();
     if (common_option(a, args, s.verbosity, help) || override_option(a, args, s.overrides)) {

@@ -32,6 +32,7 @@ struct Overrides {
   std::optional<int> intervals;
   std::optional<double> tolerance;
   std::optional<int> max_iterations;
+  std::optional<int> threads;  // evaluation threads per process, 0: one per core
   std::vector<std::pair<std::string, std::string>> ipopt;  // name, value as typed
 };
 

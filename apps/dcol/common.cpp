@@ -47,6 +47,7 @@ void apply_overrides(const Overrides& o, io::ProblemFile& file) {
     }
     if (o.tolerance) solve.solver.tolerance = *o.tolerance;
     if (o.max_iterations) solve.solver.max_iterations = *o.max_iterations;
+    if (o.threads) solve.threads = *o.threads;
     for (const auto& [name, value] : o.ipopt) solve.solver.ipopt[name] = ipopt_value(value);
   };
   apply(file.solve);

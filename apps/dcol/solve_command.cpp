@@ -1,9 +1,11 @@
 // dcol solve: parse, apply overrides, run the route (stages, refinement) with progress on stderr,
 // write the result folder; files with a sweep go to sweep_command.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "commands.hpp"
 #include "dcol/core/error.hpp"
@@ -107,8 +109,14 @@ RouteRun solve_and_write(const io::ProblemFile& file, const solution::Solution* 
   return run;
 }
 
-int solve_command(const SolveArgs& args, std::ostream& out, std::ostream& err) {
+int solve_command(const SolveArgs& given, std::ostream& out, std::ostream& err) {
   const auto t_start = Clock::now();
+  // Unless told otherwise, the cores are shared among the processes of a sweep.
+  SolveArgs args = given;
+  if (!args.overrides.threads) {
+    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    args.overrides.threads = std::max(1, cores / std::max(1, args.jobs));
+  }
   io::ProblemFile file = io::load_problem_file(args.file);
   apply_overrides(args.overrides, file);
   if (file.sweep) return sweep_command(args, file, out, err);

@@ -194,6 +194,7 @@ std::vector<std::string> child_options(const SolveArgs& args) {
   if (o.intervals) a.insert(a.end(), {"--intervals", std::to_string(*o.intervals)});
   if (o.tolerance) a.insert(a.end(), {"--tolerance", format_number(*o.tolerance, 17)});
   if (o.max_iterations) a.insert(a.end(), {"--max-iterations", std::to_string(*o.max_iterations)});
+  if (o.threads) a.insert(a.end(), {"--threads", std::to_string(*o.threads)});
   for (const auto& [name, value] : o.ipopt) a.insert(a.end(), {"--ipopt", name + "=" + value});
   if (args.no_plots) a.push_back("--no-plots");
   if (args.verbosity.quiet) a.push_back("--quiet");

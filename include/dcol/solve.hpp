@@ -28,6 +28,8 @@ struct SolveOptions {
   bool verify_by_simulation = true;
   // Evaluate path constraints and bounds densely between the nodes (constraint_check.hpp).
   bool check_between_nodes = true;
+  // Threads that evaluate the points' derivatives (Transcription::set_threads; 0: one per core).
+  int threads = 1;
 };
 
 // Solves from the problem's own guesses.

@@ -13,9 +13,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <sstream>
 
 #include "dcol/core/error.hpp"
+#include "dcol/core/thread_pool.hpp"
 
 namespace dcol::transcription {
 
@@ -153,17 +155,21 @@ class Transcription::Impl {
 
   struct FunctionSlot {
     ad::VectorFunction fn;
-    mutable ad::VectorFunction::Workspace ws;
+    mutable std::vector<ad::VectorFunction::Workspace> ws;  // one per evaluation thread
   };
   std::vector<FunctionSlot> functions;
+
+  void set_threads(int threads);
+  int threads() const { return pool_ ? pool_->size() : 1; }
 
  private:
   struct Instance {
     int function = -1;
-    int z = 0;    // offset into z_, z_const_
-    int out = 0;  // offset into out_
-    int jac = 0;  // offset into jac_
-    int map = 0;  // offset into map_ptr_ (num_inputs + 1 entries)
+    int z = 0;     // offset into z_, z_const_
+    int out = 0;   // offset into out_
+    int jac = 0;   // offset into jac_
+    int hess = 0;  // offset into hess_store_
+    int map = 0;   // offset into map_ptr_ (num_inputs + 1 entries)
     std::string where;
     const ad::VectorFunction& fn(const Impl& impl) const { return impl.functions[function].fn; }
   };
@@ -244,6 +250,13 @@ class Transcription::Impl {
   void add_duration_derivative(int phase, int row, double d_dT);
   void add_gradient(const Instance& inst, double scale, double* grad) const;
   void eval_hessian_into(const Instance& inst, const double* weights);
+  // Runs fn(point, thread) for every point whose inputs are mapped from the NLP vector (all but
+  // compressed midpoints), in the pool's threads when there is one.
+  template <class Fn>
+  void for_mapped_points(Fn&& fn);
+  ad::VectorFunction::Workspace& workspace(const Instance& inst, int thread) const {
+    return functions[inst.function].ws[thread];
+  }
 
   std::vector<Instance> instances_;
   std::vector<Point> points_;
@@ -259,8 +272,12 @@ class Transcription::Impl {
   std::vector<int> map_ptr_;
   std::vector<MapEntry> map_entries_;
   std::vector<double> hess_buffer_;
-  std::vector<double> weights_;  // per instance output weights, offset = out
-  std::vector<double> cross_;    // z-space scratch
+  std::vector<double> hess_store_;      // mapped points' Hessians, offset = hess
+  std::vector<double> weights_;         // per instance output weights, offset = out
+  std::vector<double> scaled_weights_;  // the same times the phase duration, for mapped points
+  std::vector<int> mapped_points_;
+  std::unique_ptr<ThreadPool> pool_;
+  std::vector<double> cross_;  // z-space scratch
   VectorXd local_grad_, local_y_;
   MatrixXd local_h_, local_hjm_, local_jf_, local_jd_;
 
@@ -285,6 +302,10 @@ Transcription::Impl::Impl(const ocp::Problem& p, std::vector<PhaseGrid> grids) :
   compute_bounds();
   z_.assign(z_const_.size(), 0.0);
   weights_.assign(out_.size(), 0.0);
+  scaled_weights_.assign(out_.size(), 0.0);
+  for (int p = 0; p < static_cast<int>(points_.size()); ++p) {
+    if (points_[p].compressed < 0) mapped_points_.push_back(p);
+  }
   cross_.assign(max_inputs_, 0.0);
   cached_x_ = VectorXd::Constant(layout.num_variables, std::nan(""));
   build_compressed_patterns();
@@ -352,7 +373,8 @@ void Transcription::Impl::build_layout(const std::vector<PhaseGrid>& grids) {
 }
 
 int Transcription::Impl::add_function(const ad::VectorFunction& fn) {
-  functions.push_back({fn, fn.make_workspace()});
+  functions.push_back({fn, {}});
+  functions.back().ws.push_back(fn.make_workspace());
   max_inputs_ = std::max(max_inputs_, fn.num_inputs());
   hess_buffer_.resize(std::max(hess_buffer_.size(), fn.hessian_pattern().size()));
   return static_cast<int>(functions.size()) - 1;
@@ -371,11 +393,13 @@ int Transcription::Impl::add_instance(const ad::VectorFunction& fn,
   inst.z = static_cast<int>(z_const_.size());
   inst.out = static_cast<int>(out_.size());
   inst.jac = static_cast<int>(jac_.size());
+  inst.hess = static_cast<int>(hess_store_.size());
   inst.map = static_cast<int>(map_ptr_.size());
   inst.where = std::move(where);
   z_const_.insert(z_const_.end(), constant.begin(), constant.end());
   out_.resize(out_.size() + fn.num_outputs(), 0.0);
   jac_.resize(jac_.size() + fn.jacobian_pattern().size(), 0.0);
+  hess_store_.resize(hess_store_.size() + fn.hessian_pattern().size(), 0.0);
   for (const auto& entries : map) {
     map_ptr_.push_back(static_cast<int>(map_entries_.size()));
     map_entries_.insert(map_entries_.end(), entries.begin(), entries.end());
@@ -959,6 +983,30 @@ void Transcription::Impl::compressed_input(const Compressed& c, const double* v)
   if (mid.lagrange >= 0) fill(instances_[mid.lagrange]);
 }
 
+template <class Fn>
+void Transcription::Impl::for_mapped_points(Fn&& fn) {
+  const int count = static_cast<int>(mapped_points_.size());
+  if (pool_) {
+    pool_->run(count, [&](int i, int thread) { fn(points_[mapped_points_[i]], thread); });
+  } else {
+    for (int i = 0; i < count; ++i) fn(points_[mapped_points_[i]], 0);
+  }
+}
+
+void Transcription::Impl::set_threads(int threads) {
+  if (threads < 0) throw InputError("threads must be 0 (one per core) or positive");
+  auto pool = std::make_unique<ThreadPool>(threads);
+  const int n = pool->size();
+  for (FunctionSlot& slot : functions) {
+    while (static_cast<int>(slot.ws.size()) < n) slot.ws.push_back(slot.fn.make_workspace());
+  }
+  if (n > 1) {
+    pool_ = std::move(pool);
+  } else {
+    pool_.reset();
+  }
+}
+
 bool Transcription::Impl::check_values(const Instance& inst) {
   const int m = inst.fn(*this).num_outputs();
   const double* out = out_.data() + inst.out;
@@ -1017,19 +1065,22 @@ bool Transcription::Impl::ensure_values(const double* v) {
   bool ok = true;
   // Mapped instances first: compressed midpoints need the nodes' dynamics.
   for (auto& inst : instances_) gather(inst, v);
-  for (const Point& pt : points_) {
-    if (pt.compressed >= 0) continue;
-    for (int i : {pt.dynamics, pt.lagrange}) {
-      if (i < 0) continue;
+  for_mapped_points([&](const Point& pt, int thread) {
+    auto eval = [&](int i) {
       const Instance& inst = instances_[i];
-      inst.fn(*this).eval(functions[inst.function].ws, z_.data() + inst.z, out_.data() + inst.out);
-      ok = ok && check_values(inst);
+      inst.fn(*this).eval(workspace(inst, thread), z_.data() + inst.z, out_.data() + inst.out);
+    };
+    if (pt.dynamics >= 0) eval(pt.dynamics);
+    if (pt.lagrange >= 0) eval(pt.lagrange);
+    for (int c = 0; c < pt.path_count; ++c) eval(pt.path_first + c);
+  });
+  // Checked in order after the evaluation, so that the first failure is the one reported.
+  for (int p : mapped_points_) {
+    const Point& pt = points_[p];
+    for (int i : {pt.dynamics, pt.lagrange}) {
+      if (i >= 0) ok = ok && check_values(instances_[i]);
     }
-    for (int c = 0; c < pt.path_count; ++c) {
-      const Instance& inst = instances_[pt.path_first + c];
-      inst.fn(*this).eval(functions[inst.function].ws, z_.data() + inst.z, out_.data() + inst.out);
-      ok = ok && check_values(inst);
-    }
+    for (int c = 0; c < pt.path_count; ++c) ok = ok && check_values(instances_[pt.path_first + c]);
   }
   for (const Compressed& c : compressed_) {
     compressed_input(c, v);
@@ -1037,14 +1088,14 @@ bool Transcription::Impl::ensure_values(const double* v) {
     for (int i : {pt.dynamics, pt.lagrange}) {
       if (i < 0) continue;
       const Instance& inst = instances_[i];
-      inst.fn(*this).eval(functions[inst.function].ws, z_.data() + inst.z, out_.data() + inst.out);
+      inst.fn(*this).eval(workspace(inst, 0), z_.data() + inst.z, out_.data() + inst.out);
       ok = ok && check_values(inst);
     }
   }
   auto eval_plain = [&](int i) {
     if (i < 0) return;
     const Instance& inst = instances_[i];
-    inst.fn(*this).eval(functions[inst.function].ws, z_.data() + inst.z, out_.data() + inst.out);
+    inst.fn(*this).eval(workspace(inst, 0), z_.data() + inst.z, out_.data() + inst.out);
     ok = ok && check_values(inst);
   };
   for (int ph = 0; ph < problem.num_phases(); ++ph) {
@@ -1061,19 +1112,33 @@ bool Transcription::Impl::ensure_jacobians(const double* v) {
   if (jacobians_valid_) return true;
   bool ok = true;
   for (auto& inst : instances_) gather(inst, v);
-  auto eval = [&](int i) {
-    if (i < 0) return;
-    const Instance& inst = instances_[i];
-    inst.fn(*this).jacobian(functions[inst.function].ws, z_.data() + inst.z, out_.data() + inst.out,
-                            jac_.data() + inst.jac);
-    ok = ok && check_jacobian(inst);
-  };
-  for (const Point& pt : points_) {
-    if (pt.compressed >= 0) continue;
+  for_mapped_points([&](const Point& pt, int thread) {
+    auto eval = [&](int i) {
+      if (i < 0) return;
+      const Instance& inst = instances_[i];
+      inst.fn(*this).jacobian(workspace(inst, thread), z_.data() + inst.z, out_.data() + inst.out,
+                              jac_.data() + inst.jac);
+    };
     eval(pt.dynamics);
     eval(pt.lagrange);
     for (int c = 0; c < pt.path_count; ++c) eval(pt.path_first + c);
+  });
+  for (int p : mapped_points_) {
+    const Point& pt = points_[p];
+    for (int i : {pt.dynamics, pt.lagrange}) {
+      if (i >= 0) ok = ok && check_jacobian(instances_[i]);
+    }
+    for (int c = 0; c < pt.path_count; ++c) {
+      ok = ok && check_jacobian(instances_[pt.path_first + c]);
+    }
   }
+  auto eval = [&](int i) {
+    if (i < 0) return;
+    const Instance& inst = instances_[i];
+    inst.fn(*this).jacobian(workspace(inst, 0), z_.data() + inst.z, out_.data() + inst.out,
+                            jac_.data() + inst.jac);
+    ok = ok && check_jacobian(inst);
+  };
   for (Compressed& c : compressed_) {
     compressed_input(c, v);
     const Point& pt = points_[c.point];
@@ -1172,8 +1237,7 @@ void Transcription::Impl::add_gradient(const Instance& inst, double scale, doubl
 
 void Transcription::Impl::eval_hessian_into(const Instance& inst, const double* weights) {
   if (hess_scatter.recording()) return;
-  inst.fn(*this).hessian(functions[inst.function].ws, z_.data() + inst.z, weights,
-                         hess_buffer_.data());
+  inst.fn(*this).hessian(workspace(inst, 0), z_.data() + inst.z, weights, hess_buffer_.data());
 }
 
 void Transcription::Impl::scatter_hessian(const Instance& inst, const double* h) {
@@ -1452,46 +1516,63 @@ bool Transcription::Impl::hessian(const double* v, double sigma, const double* l
       }
     }
   }
-  // Mapped points: T w_P^T f + T sigma q_P L + mu^T g, and the cross terms with T.
-  for (const Point& pt : points_) {
-    if (pt.compressed >= 0) continue;
+  // Mapped points: T w_P^T f + T sigma q_P L + mu^T g, evaluated (in the pool) before they are
+  // scattered in order, with the cross terms with T.
+  if (!recording) {
+    for_mapped_points([&](const Point& pt, int thread) {
+      const double T = duration(pt.phase, v);
+      auto eval = [&](int i, const double* weights) {
+        const Instance& inst = instances_[i];
+        inst.fn(*this).hessian(workspace(inst, thread), z_.data() + inst.z, weights,
+                               hess_store_.data() + inst.hess);
+      };
+      const Instance& fi = instances_[pt.dynamics];
+      const int nx = layout.phases[pt.phase].num_states;
+      for (int i = 0; i < nx; ++i) scaled_weights_[fi.out + i] = T * weights_[fi.out + i];
+      eval(pt.dynamics, scaled_weights_.data() + fi.out);
+      if (pt.lagrange >= 0) {
+        double& wlt = scaled_weights_[instances_[pt.lagrange].out];
+        wlt = sigma * pt.quadrature * T;
+        eval(pt.lagrange, &wlt);
+      }
+      int row = pt.path_row;
+      for (int c = 0; c < pt.path_count; ++c) {
+        eval(pt.path_first + c, lambda + row);
+        row += instances_[pt.path_first + c].fn(*this).num_outputs();
+      }
+    });
+  }
+  for (int p : mapped_points_) {
+    const Point& pt = points_[p];
     const PhaseLayout& pl = layout.phases[pt.phase];
-    const double T = duration(pt.phase, v);
     const bool free_time = pl.t0 >= 0 || pl.tf >= 0;
     const Instance& fi = instances_[pt.dynamics];
     const int n_in = fi.fn(*this).num_inputs();
-    double* w = weights_.data() + fi.out;
+    const double* w = weights_.data() + fi.out;
     if (free_time) {
       std::fill_n(cross_.data(), n_in, 0.0);
       const auto& fp = fi.fn(*this).jacobian_pattern();
       for (std::size_t e = 0; e < fp.size(); ++e)
         cross_[fp[e].col] += w[fp[e].row] * jac_[fi.jac + e];
     }
-    const int nx = pl.num_states;
-    for (int i = 0; i < nx; ++i) w[i] *= T;
-    eval_hessian_into(fi, w);
-    ok = ok && check_hessian(fi, hess_buffer_.data());
-    scatter_hessian(fi, hess_buffer_.data());
+    auto stored = [&](const Instance& inst) { return hess_store_.data() + inst.hess; };
+    ok = ok && check_hessian(fi, stored(fi));
+    scatter_hessian(fi, stored(fi));
     if (pt.lagrange >= 0) {
       const Instance& li = instances_[pt.lagrange];
       const double wl = sigma * pt.quadrature;
-      const double wlt = wl * T;
-      eval_hessian_into(li, &wlt);
-      ok = ok && check_hessian(li, hess_buffer_.data());
-      scatter_hessian(li, hess_buffer_.data());
+      ok = ok && check_hessian(li, stored(li));
+      scatter_hessian(li, stored(li));
       if (free_time) {
         const auto& lp = li.fn(*this).jacobian_pattern();
         for (std::size_t e = 0; e < lp.size(); ++e) cross_[lp[e].col] += wl * jac_[li.jac + e];
       }
     }
     if (free_time) scatter_cross(pt.phase, fi, cross_.data());
-    int row = pt.path_row;
     for (int c = 0; c < pt.path_count; ++c) {
       const Instance& inst = instances_[pt.path_first + c];
-      eval_hessian_into(inst, lambda + row);
-      ok = ok && check_hessian(inst, hess_buffer_.data());
-      scatter_hessian(inst, hess_buffer_.data());
-      row += inst.fn(*this).num_outputs();
+      ok = ok && check_hessian(inst, stored(inst));
+      scatter_hessian(inst, stored(inst));
     }
   }
   for (int ph = 0; ph < problem.num_phases(); ++ph) {
@@ -1585,6 +1666,13 @@ Transcription::Transcription(const ocp::Problem& problem, const PhaseGrid& grid)
     : Transcription(problem, std::vector<PhaseGrid>(problem.num_phases(), grid)) {}
 Transcription::~Transcription() = default;
 
+void Transcription::set_threads(int threads) {
+  impl_->set_threads(threads);
+}
+int Transcription::threads() const {
+  return impl_->threads();
+}
+
 const ocp::Problem& Transcription::problem() const {
   return impl_->problem;
 }
@@ -1644,7 +1732,7 @@ void Transcription::eval_dynamics(int phase, const double* x, const double* u, c
       Eigen::Map<const VectorXd>(p, np), t;
   for (const auto& slot : impl_->functions) {
     if (slot.fn.same_as(ph.dynamics())) {
-      slot.fn.eval(slot.ws, z.data(), dx);
+      slot.fn.eval(slot.ws.front(), z.data(), dx);
       return;
     }
   }

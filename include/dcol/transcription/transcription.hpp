@@ -66,6 +66,13 @@ class Transcription final : public nlp::Problem {
   Transcription(const Transcription&) = delete;
   Transcription& operator=(const Transcription&) = delete;
 
+  // The points' functions (dynamics, Lagrange integrands, path constraints) are evaluated in
+  // this many threads, the caller's included (0: one per hardware thread; default 1). Each point
+  // is evaluated whole by one thread and the results are assembled in a fixed order, so values
+  // do not depend on the number of threads. Throws InputError when negative.
+  void set_threads(int threads);
+  int threads() const;
+
   const ocp::Problem& problem() const;
   const Layout& layout() const;
   // The phases' guesses (or their defaults) on the mesh, clamped into the variable bounds.

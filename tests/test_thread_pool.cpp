@@ -1,0 +1,57 @@
+// The fork-join pool: every task runs once, on a thread index in range, and a task's exception
+// reaches the caller.
+#include "dcol/core/thread_pool.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <stdexcept>
+#include <vector>
+
+namespace {
+
+TEST(ThreadPool, RunsEveryTaskOnceOnAThreadInRange) {
+  dcol::ThreadPool pool(3);
+  ASSERT_EQ(pool.size(), 3);
+  for (int count : {0, 1, 2, 7, 1000}) {
+    std::vector<std::atomic<int>> runs(static_cast<std::size_t>(count));
+    std::atomic<bool> thread_in_range{true};
+    for (int repeat = 0; repeat < 20; ++repeat) {
+      pool.run(count, [&](int i, int thread) {
+        runs[static_cast<std::size_t>(i)].fetch_add(1);
+        if (thread < 0 || thread >= pool.size()) thread_in_range = false;
+      });
+    }
+    for (int i = 0; i < count; ++i) EXPECT_EQ(runs[static_cast<std::size_t>(i)].load(), 20);
+    EXPECT_TRUE(thread_in_range);
+  }
+}
+
+TEST(ThreadPool, PerThreadSlotsAreNeverShared) {
+  // Each thread index is used by one thread at a time: unsynchronised per-thread sums add up.
+  dcol::ThreadPool pool(4);
+  std::vector<long> sums(static_cast<std::size_t>(pool.size()), 0);
+  pool.run(100000, [&](int i, int thread) { sums[static_cast<std::size_t>(thread)] += i; });
+  long total = 0;
+  for (long s : sums) total += s;
+  EXPECT_EQ(total, 100000L * 99999L / 2);
+}
+
+TEST(ThreadPool, RethrowsTheFirstExceptionAndStaysUsable) {
+  dcol::ThreadPool pool(2);
+  EXPECT_THROW(pool.run(50,
+                        [](int i, int) {
+                          if (i == 13) throw std::runtime_error("task 13");
+                        }),
+               std::runtime_error);
+  std::atomic<int> count{0};
+  pool.run(10, [&](int, int) { ++count; });
+  EXPECT_EQ(count.load(), 10);
+}
+
+TEST(ThreadPool, ZeroMeansOneThreadPerCore) {
+  dcol::ThreadPool pool(0);
+  EXPECT_GE(pool.size(), 1);
+}
+
+}  // namespace

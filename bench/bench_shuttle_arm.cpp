@@ -1,12 +1,16 @@
 // Cost of the shuttle-arm dynamics at one point, as the transcription uses it: f(x, u) in double,
 // its Jacobian and the Hessian of lambda^T f through make_ad_function (the optimal-control
-// layer's point layout z = [x (12), u (3), t]).
+// layer's point layout z = [x (12), u (3), t]); and the derivatives one Ipopt iteration needs on
+// Table 1's NLP (minimum energy, the wall on, separated Hermite-Simpson on 23 intervals: 47 points
+// with dynamics), the constraint Jacobian and the Hessian of the Lagrangian, in 1 or 2 threads.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Core>
 
 #include "dcol/ad/function.hpp"
 #include "dcol/models/shuttle_arm.hpp"
+#include "dcol/models/shuttle_problems.hpp"
+#include "dcol/transcription/transcription.hpp"
 
 namespace {
 
@@ -78,5 +82,26 @@ void BM_HessianOfLagrangian(benchmark::State& state) {
   state.counters["nonzeros"] = static_cast<double>(hess.size());
 }
 BENCHMARK(BM_HessianOfLagrangian)->ArgName("tape")->Arg(1)->Arg(0);
+
+void BM_IterationDerivatives(benchmark::State& state) {
+  dcol::models::ShuttleProblemOptions options;
+  options.q3_initial = 2.205;
+  const auto problem = dcol::models::shuttle_min_energy(dcol::models::ShuttleArm(), options);
+  dcol::transcription::Transcription nlp(problem,
+                                         {dcol::transcription::Scheme::kHermiteSimpsonSeparated,
+                                          dcol::transcription::Mesh::uniform(23)});
+  nlp.set_threads(static_cast<int>(state.range(0)));
+  const Eigen::VectorXd a = nlp.initial_point(), b = a.array() + 1e-6;
+  const Eigen::VectorXd lambda = Eigen::VectorXd::LinSpaced(nlp.num_constraints(), -1.0, 1.0);
+  std::vector<double> jac(nlp.jacobian_pattern().size()), hess(nlp.hessian_pattern().size());
+  bool flip = false;
+  for (auto _ : state) {
+    const double* x = (flip = !flip) ? a.data() : b.data();  // a new point every iteration
+    nlp.jacobian(x, jac.data());
+    nlp.hessian(x, 1.0, lambda.data(), hess.data());
+    benchmark::DoNotOptimize(hess.data());
+  }
+}
+BENCHMARK(BM_IterationDerivatives)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime();
 
 }  // namespace

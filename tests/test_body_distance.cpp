@@ -13,6 +13,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -260,6 +261,38 @@ TEST(BodyDistance, RoutesAgreeWithFcl) {
     EXPECT_GT(penetrating[k], 10) << pairs[k].name;
   }
   EXPECT_LT(fallbacks, 20);
+}
+
+// Evaluation from several threads, each with its own workspace, as a transcription's points are:
+// every FCL query and analytic route gives what it gives in one thread.
+TEST(BodyDistance, ConcurrentQueriesAgreeWithSerialOnes) {
+  const std::vector<BodyShapePair> pairs = every_route_pairs();
+  BodyDistanceOptions fcl_only = tight();
+  fcl_only.analytic = false;
+  for (const BodyDistanceOptions& options : {tight(), fcl_only}) {
+    const BodyDistance distance(shuttle().model(), pairs, options);
+    std::mt19937 rng(5);
+    std::vector<VectorXd> configurations;
+    for (int trial = 0; trial < 200; ++trial) configurations.push_back(floating_configuration(rng));
+    auto sweep = [&](std::vector<double>& values) {
+      BodyDistance::Workspace ws = distance.make_workspace();
+      for (const VectorXd& q : configurations) {
+        for (int k = 0; k < distance.num_pairs(); ++k) {
+          const PairDistance d = distance.evaluate(ws, q, k);
+          values.push_back(d.distance);
+          values.push_back(d.normal.sum());
+        }
+      }
+    };
+    std::vector<double> serial, first, second;
+    sweep(serial);
+    std::thread a([&] { sweep(first); });
+    std::thread b([&] { sweep(second); });
+    a.join();
+    b.join();
+    EXPECT_TRUE(first == serial);
+    EXPECT_TRUE(second == serial);
+  }
 }
 
 // Witness points: point_b - point_a = distance * normal wherever they are exact.

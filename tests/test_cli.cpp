@@ -623,6 +623,36 @@ TEST(CliSweep, MembersInTwoProcessesAndTheSummary) {
   EXPECT_THAT(sim.out, HasSubstr("integrated from t = 0 to 2.5066"));
 }
 
+// The members' plots render while the next members solve: every image is there when the command
+// returns, and a gnuplot that fails is reported for each member's folder without failing the run.
+TEST(CliSweep, PlotsInTheBackgroundAreAllWrittenOrReported) {
+  const std::string dir = temp_dir("sweep_plots");
+  write_text(dir + "/p.yaml",
+             "model: brachistochrone\ngrid: {intervals: 20}\n"
+             "sweep: {argument: xf, values: [0.5, 1, 1.5, 2, 2.5]}\n");
+  const CliRun r = run({"solve", dir + "/p.yaml", "-o", dir + "/out", "--threads", "2"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const auto& row : csv_rows(read_text(dir + "/out/summary.csv"))) {
+    if (row[0] == "member") continue;
+    for (const std::string image : {"states.png", "controls.png", "costates.png"}) {
+      const fs::path f = fs::path(dir) / "out" / row[6] / image;
+      ASSERT_TRUE(fs::is_regular_file(f)) << f;
+      EXPECT_GT(fs::file_size(f), 0u) << f;
+    }
+  }
+  // A gnuplot that knows pngcairo but fails on every script.
+  write_text(dir + "/gnuplot",
+             "#!/bin/sh\nfor a; do [ \"$a\" = plots.gp ] && exit 3; done\nexit 0\n");
+  fs::permissions(dir + "/gnuplot", fs::perms::owner_all);
+  const ScopedEnv env("DCOL_GNUPLOT", (dir + "/gnuplot").c_str());
+  const CliRun bad = run({"solve", dir + "/p.yaml", "-o", dir + "/bad", "--threads", "2"});
+  EXPECT_EQ(bad.code, 0) << bad.err;
+  for (const std::string member : {"member_1_0.5", "member_3_1.5", "member_5_2.5"}) {
+    EXPECT_THAT(bad.err,
+                HasSubstr("note: " + dir + "/bad/" + member + ": gnuplot failed (exit status 3)"));
+  }
+}
+
 TEST(CliSweep, ExitCodeOneUnlessEveryMemberSolves) {
   const std::string dir = temp_dir("sweep_fail");
   write_text(dir + "/p.yaml",

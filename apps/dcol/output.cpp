@@ -432,13 +432,24 @@ OutputReport write_outputs(const io::ProblemFile& file, const solution::Solution
     plot.csv = csv;
     plot.title = file.name;
     plot.groups = groups;
-    const PlotOutcome outcome = make_plots(plot);
-    if (!outcome.ok) report.notes.push_back(outcome.message);
-    for (const std::string& f : outcome.files) {
-      report.files.push_back(fs::path(f).filename().string());
-    }
-    if (outcome.ok && outcome.gnuplot_found && !outcome.files.empty()) {
+    PendingPlots pending = start_plots(plot);
+    const std::vector<std::string> images = pending.files;
+    const bool running = pending.running;
+    if (running && request.plot_queue != nullptr) {
+      for (const PlotQueue::Failure& f : request.plot_queue->add(std::move(pending))) {
+        report.notes.push_back(f.folder + ": " + f.message);
+      }
+      for (const std::string& f : images) report.files.push_back(fs::path(f).filename().string());
       report.files.push_back("plots.gp");
+    } else {
+      const PlotOutcome outcome = finish_plots(pending);
+      if (!outcome.ok) report.notes.push_back(outcome.message);
+      for (const std::string& f : outcome.files) {
+        report.files.push_back(fs::path(f).filename().string());
+      }
+      if (outcome.ok && outcome.gnuplot_found && !outcome.files.empty()) {
+        report.files.push_back("plots.gp");
+      }
     }
   }
   const double total =

@@ -12,6 +12,7 @@
 
 #include "dcol/io/problem_file.hpp"
 #include "dcol/solution/solution.hpp"
+#include "plot.hpp"
 #include "route.hpp"
 
 namespace dcol::cli {
@@ -37,6 +38,9 @@ struct OutputRequest {
   // file.solve's options.
   const RouteOutcome* route = nullptr;
   std::optional<SweepMember> member;
+  // Non-null: the plots render in the background through this queue (a sweep's members), and
+  // the report lists the images that are being made.
+  PlotQueue* plot_queue = nullptr;
 };
 
 struct OutputReport {

@@ -28,10 +28,9 @@ struct ProgramRun {
   int status = -1;  // exit status, or 128 + signal
 };
 
-// Runs argv[0] (searched on the PATH) with stdin from /dev/null and stdout and stderr into
-// `log`, and waits for it.
-ProgramRun run_program(const std::vector<std::string>& argv, const std::string& log) {
-  ProgramRun run;
+// Starts argv[0] (searched on the PATH) with stdin from /dev/null and stdout and stderr into
+// `log`; -1 when it cannot be started.
+pid_t spawn_program(const std::vector<std::string>& argv, const std::string& log) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
@@ -43,7 +42,13 @@ ProgramRun run_program(const std::vector<std::string>& argv, const std::string& 
   pid_t pid = 0;
   const int rc = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) return run;
+  return rc == 0 ? pid : -1;
+}
+
+// Waits for a program that spawn_program started.
+ProgramRun wait_program(pid_t pid) {
+  ProgramRun run;
+  if (pid < 0) return run;
   run.started = true;
   int status = 0;
   while (waitpid(pid, &status, 0) < 0) {
@@ -57,6 +62,10 @@ ProgramRun run_program(const std::vector<std::string>& argv, const std::string& 
     run.status = 128 + WTERMSIG(status);
   }
   return run;
+}
+
+ProgramRun run_program(const std::vector<std::string>& argv, const std::string& log) {
+  return wait_program(spawn_program(argv, log));
 }
 
 std::string read_text(const std::string& path) {
@@ -95,8 +104,10 @@ std::string single_quoted(const std::string& s) {  // a gnuplot single-quoted st
 
 }  // namespace
 
-PlotOutcome make_plots(const PlotRequest& request) {
-  PlotOutcome outcome;
+PendingPlots start_plots(const PlotRequest& request) {
+  PendingPlots pending;
+  pending.folder = request.folder;
+  PlotOutcome& outcome = pending.outcome;
   const char* env = std::getenv("DCOL_GNUPLOT");
   const std::string gnuplot = env != nullptr && *env != '\0' ? env : "gnuplot";
   std::error_code ec;
@@ -112,7 +123,7 @@ PlotOutcome make_plots(const PlotRequest& request) {
                       "'); no plots were made. Install "
                       "gnuplot (Debian: gnuplot-nox) or set DCOL_GNUPLOT; the data is in " +
                       request.csv;
-    return outcome;
+    return pending;
   }
   outcome.gnuplot_found = true;
   const std::string terminal = probe.status == 0 ? "pngcairo" : "png";
@@ -121,7 +132,7 @@ PlotOutcome make_plots(const PlotRequest& request) {
   std::string header_line;
   if (!csv || !std::getline(csv, header_line)) {
     outcome.message = "cannot read the trajectory table '" + request.csv + "'";
-    return outcome;
+    return pending;
   }
   const std::vector<std::string> header = split_csv_line(header_line);
   std::vector<std::string> phases;
@@ -180,7 +191,7 @@ PlotOutcome make_plots(const PlotRequest& request) {
   if (files.empty()) {
     std::remove(log.c_str());
     outcome.ok = true;
-    return outcome;
+    return pending;
   }
   const std::string script_path = (folder / "plots.gp").string();
   {
@@ -188,28 +199,72 @@ PlotOutcome make_plots(const PlotRequest& request) {
     out << script.str();
     if (!out) {
       outcome.message = "cannot write the plot script '" + script_path + "'";
-      return outcome;
+      return pending;
     }
   }
-  const ProgramRun run =
-      run_program({gnuplot, "-e", "cd " + single_quoted(folder.string()), "plots.gp"}, log);
+  pending.pid =
+      spawn_program({gnuplot, "-e", "cd " + single_quoted(folder.string()), "plots.gp"}, log);
+  pending.running = true;
+  pending.log = log;
+  pending.script = script_path;
+  pending.files = files;
+  return pending;
+}
+
+PlotOutcome finish_plots(PendingPlots& pending) {
+  PlotOutcome& outcome = pending.outcome;
+  if (!pending.running) return outcome;
+  pending.running = false;
+  const ProgramRun run = wait_program(pending.pid);
   if (!run.started || run.status != 0) {
-    std::string text = read_text(log);
+    std::string text = read_text(pending.log);
     while (!text.empty() && text.back() == '\n') text.pop_back();
     outcome.message = "gnuplot failed (exit status " + std::to_string(run.status) + ") on " +
-                      script_path + (text.empty() ? "" : ":\n" + text);
+                      pending.script + (text.empty() ? "" : ":\n" + text);
     return outcome;
   }
-  std::remove(log.c_str());
-  for (const std::string& f : files) {
+  std::remove(pending.log.c_str());
+  std::error_code ec;
+  for (const std::string& f : pending.files) {
     if (!fs::is_regular_file(f, ec) || fs::file_size(f, ec) == 0) {
       outcome.message = "gnuplot did not write " + f;
       return outcome;
     }
   }
-  outcome.files = files;
+  outcome.files = pending.files;
   outcome.ok = true;
   return outcome;
+}
+
+PlotOutcome make_plots(const PlotRequest& request) {
+  PendingPlots pending = start_plots(request);
+  return finish_plots(pending);
+}
+
+PlotQueue::~PlotQueue() {
+  for (PendingPlots& p : pending_) finish_plots(p);
+}
+
+std::vector<PlotQueue::Failure> PlotQueue::add(PendingPlots pending) {
+  std::vector<Failure> failures;
+  while (!pending_.empty() && static_cast<int>(pending_.size()) >= capacity_) {
+    finish_front(failures);
+  }
+  pending_.push_back(std::move(pending));
+  return failures;
+}
+
+std::vector<PlotQueue::Failure> PlotQueue::finish_all() {
+  std::vector<Failure> failures;
+  while (!pending_.empty()) finish_front(failures);
+  return failures;
+}
+
+void PlotQueue::finish_front(std::vector<Failure>& failures) {
+  PendingPlots p = std::move(pending_.front());
+  pending_.pop_front();
+  const PlotOutcome outcome = finish_plots(p);
+  if (!outcome.ok) failures.push_back({p.folder, outcome.message});
 }
 
 }  // namespace dcol::cli

@@ -6,6 +6,7 @@
 // is used when gnuplot has it, else png.
 #pragma once
 
+#include <deque>
 #include <string>
 #include <utility>
 #include <vector>
@@ -29,5 +30,40 @@ struct PlotOutcome {
 
 // Never throws for a missing or failing gnuplot: the outcome says what happened.
 PlotOutcome make_plots(const PlotRequest& request);
+
+// The same in two steps: start_plots writes the script and starts gnuplot without waiting for it
+// (outcome already final when there is nothing to run), finish_plots waits and checks the images.
+struct PendingPlots {
+  std::string folder;
+  bool running = false;
+  int pid = -1;
+  std::string log, script;
+  std::vector<std::string> files;
+  PlotOutcome outcome;
+};
+PendingPlots start_plots(const PlotRequest& request);
+PlotOutcome finish_plots(PendingPlots& pending);
+
+// Plots that render while the caller goes on (a sweep's next member solves), at most `capacity`
+// gnuplot processes at a time; adding to a full queue first waits for the oldest. Failures are
+// returned as they are found; the destructor waits for whatever is left.
+class PlotQueue {
+ public:
+  struct Failure {
+    std::string folder;
+    std::string message;
+  };
+  explicit PlotQueue(int capacity) : capacity_(capacity < 1 ? 1 : capacity) {}
+  ~PlotQueue();
+  PlotQueue(const PlotQueue&) = delete;
+  PlotQueue& operator=(const PlotQueue&) = delete;
+  std::vector<Failure> add(PendingPlots pending);
+  std::vector<Failure> finish_all();
+
+ private:
+  void finish_front(std::vector<Failure>& failures);
+  int capacity_;
+  std::deque<PendingPlots> pending_;
+};
 
 }  // namespace dcol::cli

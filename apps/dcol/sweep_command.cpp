@@ -8,6 +8,7 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -116,6 +117,15 @@ void run_members(const SolveArgs& args, const io::ProblemFile& file, int first, 
   std::ostream* progress_stream = args.verbosity.quiet ? nullptr : &err;
   std::optional<solution::Solution> neighbour;
   int neighbour_member = 0;
+  // A member's plots render while the next members solve, in as many gnuplot processes as this
+  // process has evaluation threads.
+  const int threads = args.overrides.threads.value_or(1);
+  PlotQueue plots(
+      threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  auto print_notes = [&](const std::vector<std::string>& notes) {
+    if (progress_stream == nullptr) return;
+    for (const std::string& note : notes) *progress_stream << "note: " << note << "\n";
+  };
   for (int k = first; k <= last; ++k) {
     const auto t0 = Clock::now();
     const double value = sweep.values[static_cast<std::size_t>(k - 1)];
@@ -145,6 +155,7 @@ void run_members(const SolveArgs& args, const io::ProblemFile& file, int first, 
     request.parse_seconds = seconds_since(t0);
     request.started = t0;
     request.member = m;
+    request.plot_queue = &plots;
     const RouteRun run =
         solve_and_write(member, neighbour ? &*neighbour : nullptr, progress, request);
     if (!run.written) {
@@ -171,7 +182,12 @@ void run_members(const SolveArgs& args, const io::ProblemFile& file, int first, 
                          << format_number(seconds_since(t0), 3) << " s\n";
       }
     }
+    print_notes(run.report.notes);
   }
+  std::vector<std::string> late;
+  for (const PlotQueue::Failure& f : plots.finish_all())
+    late.push_back(f.folder + ": " + f.message);
+  print_notes(late);
 }
 
 std::string tail_of(const std::string& path, int lines) {

@@ -195,20 +195,23 @@ TEST(Nlp, EvaluationAfterSetUpAllocatesNothing) {
     SCOPED_TRACE(dcol::transcription::to_string(scheme));
     for (auto make :
          {dcol::models::two_phase_min_time, dcol::models::double_integrator_min_energy}) {
-      dcol::transcription::Transcription nlp(make(), {scheme, Mesh::uniform(30)});
-      const int n = nlp.num_variables(), m = nlp.num_constraints();
-      VectorXd x = nlp.initial_point(), grad(n), g(m), lambda = VectorXd::Ones(m);
-      std::vector<double> jac(nlp.jacobian_pattern().size()), hess(nlp.hessian_pattern().size());
-      double f = 0;
-      for (int round = 0; round < 2; ++round) {
-        x.array() += 0.01;  // a new point each round: nothing is cached
-        const long before = g_allocations.load();
-        ASSERT_TRUE(nlp.objective(x.data(), f));
-        ASSERT_TRUE(nlp.gradient(x.data(), grad.data()));
-        ASSERT_TRUE(nlp.constraints(x.data(), g.data()));
-        ASSERT_TRUE(nlp.jacobian(x.data(), jac.data()));
-        ASSERT_TRUE(nlp.hessian(x.data(), 1.0, lambda.data(), hess.data()));
-        EXPECT_EQ(g_allocations.load() - before, 0);
+      for (int threads : {1, 2}) {
+        dcol::transcription::Transcription nlp(make(), {scheme, Mesh::uniform(30)});
+        nlp.set_threads(threads);  // the pool's workers and workspaces exist from here on
+        const int n = nlp.num_variables(), m = nlp.num_constraints();
+        VectorXd x = nlp.initial_point(), grad(n), g(m), lambda = VectorXd::Ones(m);
+        std::vector<double> jac(nlp.jacobian_pattern().size()), hess(nlp.hessian_pattern().size());
+        double f = 0;
+        for (int round = 0; round < 2; ++round) {
+          x.array() += 0.01;  // a new point each round: nothing is cached
+          const long before = g_allocations.load();
+          ASSERT_TRUE(nlp.objective(x.data(), f));
+          ASSERT_TRUE(nlp.gradient(x.data(), grad.data()));
+          ASSERT_TRUE(nlp.constraints(x.data(), g.data()));
+          ASSERT_TRUE(nlp.jacobian(x.data(), jac.data()));
+          ASSERT_TRUE(nlp.hessian(x.data(), 1.0, lambda.data(), hess.data()));
+          EXPECT_EQ(g_allocations.load() - before, 0) << threads << " threads";
+        }
       }
     }
   }

@@ -131,9 +131,13 @@ TEST(Nlp, ExceptionsInUserFunctionsStopTheSolveWithTheirMessage) {
       .fix_final_state(VectorXd::Constant(1, 1.0))
       .set_initial_time(0.0)
       .set_final_time(1.0);
-  const auto s = dcol::solve(problem, hs(4));
-  EXPECT_EQ(s.status, SolveStatus::kSolverError);
-  EXPECT_NE(s.message.find("model refused x > 0.5"), std::string::npos) << s.message;
+  for (int threads : {1, 3}) {  // thrown in a worker thread, it reaches the solver the same way
+    auto o = hs(12);
+    o.threads = threads;
+    const auto s = dcol::solve(problem, o);
+    EXPECT_EQ(s.status, SolveStatus::kSolverError);
+    EXPECT_NE(s.message.find("model refused x > 0.5"), std::string::npos) << s.message;
+  }
 }
 
 TEST(Nlp, UnknownOptionsAndBadValuesAreInputErrors) {

@@ -19,10 +19,6 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
 add_library(dcol_warnings INTERFACE)
 target_compile_options(dcol_warnings INTERFACE -Wall -Wextra -Wpedantic)
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  # Dual numbers are 32-byte aligned; GCC notes that passing such values changed ABI in GCC 4.6.
-  target_compile_options(dcol_warnings INTERFACE -Wno-psabi)
-endif()
 if(DCOL_SANITIZE)
   target_compile_options(dcol_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
   target_link_options(dcol_warnings INTERFACE -fsanitize=address,undefined)

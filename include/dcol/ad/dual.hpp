@@ -17,7 +17,9 @@ namespace dcol::ad {
 template <int N>
 struct Dual {
   double v = 0.0;
-  alignas(32) std::array<double, N> d{};
+  // 16 bytes, Eigen's allocation boundary without AVX: Eigen's dynamic matrices of duals (the
+  // multibody scratch) are only that aligned, so a wider alignas would be undefined behaviour.
+  alignas(16) std::array<double, N> d{};
 
   Dual() = default;
   Dual(double value) : v(value) {}  // NOLINT: implicit on purpose, constants mix freely

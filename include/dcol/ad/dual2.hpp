@@ -28,8 +28,9 @@ struct Dual2 {
   static constexpr int kPacked = packed_size(N);
   double v = 0.0;
   int n = 0;  // active directions: [0, n)
-  alignas(32) std::array<double, N> g{};
-  alignas(32) std::array<double, kPacked> h{};
+  // 16 bytes, as Dual's (dual.hpp says why).
+  alignas(16) std::array<double, N> g{};
+  alignas(16) std::array<double, kPacked> h{};
 
   Dual2() = default;
   Dual2(double value) : v(value) {}  // NOLINT: implicit on purpose, constants mix freely

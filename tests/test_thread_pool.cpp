@@ -4,8 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 namespace {
@@ -50,8 +52,12 @@ TEST(ThreadPool, RethrowsTheFirstExceptionAndStaysUsable) {
 }
 
 TEST(ThreadPool, ZeroMeansOneThreadPerCore) {
-  dcol::ThreadPool pool(0);
-  EXPECT_GE(pool.size(), 1);
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  EXPECT_EQ(dcol::ThreadPool(0).size(), cores);
+  EXPECT_EQ(dcol::ThreadPool::resolve(0), cores);
+  EXPECT_EQ(dcol::ThreadPool::resolve(-2), cores);
+  EXPECT_EQ(dcol::ThreadPool::resolve(5), 5);
+  EXPECT_EQ(dcol::ThreadPool(5).size(), 5);
 }
 
 }  // namespace

@@ -433,23 +433,23 @@ OutputReport write_outputs(const io::ProblemFile& file, const solution::Solution
     plot.title = file.name;
     plot.groups = groups;
     PendingPlots pending = start_plots(plot);
-    const std::vector<std::string> images = pending.files;
-    const bool running = pending.running;
-    if (running && request.plot_queue != nullptr) {
+    PlotOutcome outcome;
+    if (pending.running && request.plot_queue != nullptr) {
+      // Listed as being made; a failure is reported when the queue finds it.
+      outcome.ok = outcome.gnuplot_found = true;
+      outcome.files = pending.files;
       for (const PlotQueue::Failure& f : request.plot_queue->add(std::move(pending))) {
         report.notes.push_back(f.folder + ": " + f.message);
       }
-      for (const std::string& f : images) report.files.push_back(fs::path(f).filename().string());
-      report.files.push_back("plots.gp");
     } else {
-      const PlotOutcome outcome = finish_plots(pending);
-      if (!outcome.ok) report.notes.push_back(outcome.message);
-      for (const std::string& f : outcome.files) {
-        report.files.push_back(fs::path(f).filename().string());
-      }
-      if (outcome.ok && outcome.gnuplot_found && !outcome.files.empty()) {
-        report.files.push_back("plots.gp");
-      }
+      outcome = finish_plots(pending);
+    }
+    if (!outcome.ok) report.notes.push_back(outcome.message);
+    for (const std::string& f : outcome.files) {
+      report.files.push_back(fs::path(f).filename().string());
+    }
+    if (outcome.ok && outcome.gnuplot_found && !outcome.files.empty()) {
+      report.files.push_back("plots.gp");
     }
   }
   const double total =

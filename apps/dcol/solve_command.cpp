@@ -5,10 +5,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <thread>
 
 #include "commands.hpp"
 #include "dcol/core/error.hpp"
+#include "dcol/core/thread_pool.hpp"
 #include "dcol/solution/report.hpp"
 #include "output.hpp"
 #include "route.hpp"
@@ -114,8 +114,7 @@ int solve_command(const SolveArgs& given, std::ostream& out, std::ostream& err) 
   // Unless told otherwise, the cores are shared among the processes of a sweep.
   SolveArgs args = given;
   if (!args.overrides.threads) {
-    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    args.overrides.threads = std::max(1, cores / std::max(1, args.jobs));
+    args.overrides.threads = std::max(1, ThreadPool::resolve(0) / std::max(1, args.jobs));
   }
   io::ProblemFile file = io::load_problem_file(args.file);
   apply_overrides(args.overrides, file);

@@ -18,10 +18,10 @@
 #include <limits>
 #include <optional>
 #include <sstream>
-#include <thread>
 
 #include "commands.hpp"
 #include "dcol/core/error.hpp"
+#include "dcol/core/thread_pool.hpp"
 #include "dcol/core/version.hpp"
 #include "dcol/io/json_writer.hpp"
 #include "output.hpp"
@@ -119,9 +119,7 @@ void run_members(const SolveArgs& args, const io::ProblemFile& file, int first, 
   int neighbour_member = 0;
   // A member's plots render while the next members solve, in as many gnuplot processes as this
   // process has evaluation threads.
-  const int threads = args.overrides.threads.value_or(1);
-  PlotQueue plots(
-      threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  PlotQueue plots(ThreadPool::resolve(args.overrides.threads.value_or(1)));
   auto print_notes = [&](const std::vector<std::string>& notes) {
     if (progress_stream == nullptr) return;
     for (const std::string& note : notes) *progress_stream << "note: " << note << "\n";

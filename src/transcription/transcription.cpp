@@ -254,6 +254,23 @@ class Transcription::Impl {
   // compressed midpoints), in the pool's threads when there is one.
   template <class Fn>
   void for_mapped_points(Fn&& fn);
+  // The point's mapped instances in their fixed order: dynamics, Lagrange integrand, paths.
+  template <class Fn>
+  static void for_point_instances(const Point& pt, Fn&& fn) {
+    if (pt.dynamics >= 0) fn(pt.dynamics);
+    if (pt.lagrange >= 0) fn(pt.lagrange);
+    for (int c = 0; c < pt.path_count; ++c) fn(pt.path_first + c);
+  }
+  // Checks the mapped points' instances in that order after a (parallel) evaluation, so that the
+  // first failure is the one reported, as in serial.
+  bool check_mapped_points(bool (Impl::*check)(const Instance&)) {
+    for (int p : mapped_points_) {
+      bool ok = true;
+      for_point_instances(points_[p], [&](int i) { ok = ok && (this->*check)(instances_[i]); });
+      if (!ok) return false;
+    }
+    return true;
+  }
   ad::VectorFunction::Workspace& workspace(const Instance& inst, int thread) const {
     return functions[inst.function].ws[thread];
   }
@@ -995,13 +1012,12 @@ void Transcription::Impl::for_mapped_points(Fn&& fn) {
 
 void Transcription::Impl::set_threads(int threads) {
   if (threads < 0) throw InputError("threads must be 0 (one per core) or positive");
-  auto pool = std::make_unique<ThreadPool>(threads);
-  const int n = pool->size();
+  const int n = ThreadPool::resolve(threads);
   for (FunctionSlot& slot : functions) {
     while (static_cast<int>(slot.ws.size()) < n) slot.ws.push_back(slot.fn.make_workspace());
   }
   if (n > 1) {
-    pool_ = std::move(pool);
+    pool_ = std::make_unique<ThreadPool>(n);
   } else {
     pool_.reset();
   }
@@ -1066,22 +1082,12 @@ bool Transcription::Impl::ensure_values(const double* v) {
   // Mapped instances first: compressed midpoints need the nodes' dynamics.
   for (auto& inst : instances_) gather(inst, v);
   for_mapped_points([&](const Point& pt, int thread) {
-    auto eval = [&](int i) {
+    for_point_instances(pt, [&](int i) {
       const Instance& inst = instances_[i];
       inst.fn(*this).eval(workspace(inst, thread), z_.data() + inst.z, out_.data() + inst.out);
-    };
-    if (pt.dynamics >= 0) eval(pt.dynamics);
-    if (pt.lagrange >= 0) eval(pt.lagrange);
-    for (int c = 0; c < pt.path_count; ++c) eval(pt.path_first + c);
+    });
   });
-  // Checked in order after the evaluation, so that the first failure is the one reported.
-  for (int p : mapped_points_) {
-    const Point& pt = points_[p];
-    for (int i : {pt.dynamics, pt.lagrange}) {
-      if (i >= 0) ok = ok && check_values(instances_[i]);
-    }
-    for (int c = 0; c < pt.path_count; ++c) ok = ok && check_values(instances_[pt.path_first + c]);
-  }
+  ok = check_mapped_points(&Impl::check_values);
   for (const Compressed& c : compressed_) {
     compressed_input(c, v);
     const Point& pt = points_[c.point];
@@ -1113,25 +1119,13 @@ bool Transcription::Impl::ensure_jacobians(const double* v) {
   bool ok = true;
   for (auto& inst : instances_) gather(inst, v);
   for_mapped_points([&](const Point& pt, int thread) {
-    auto eval = [&](int i) {
-      if (i < 0) return;
+    for_point_instances(pt, [&](int i) {
       const Instance& inst = instances_[i];
       inst.fn(*this).jacobian(workspace(inst, thread), z_.data() + inst.z, out_.data() + inst.out,
                               jac_.data() + inst.jac);
-    };
-    eval(pt.dynamics);
-    eval(pt.lagrange);
-    for (int c = 0; c < pt.path_count; ++c) eval(pt.path_first + c);
+    });
   });
-  for (int p : mapped_points_) {
-    const Point& pt = points_[p];
-    for (int i : {pt.dynamics, pt.lagrange}) {
-      if (i >= 0) ok = ok && check_jacobian(instances_[i]);
-    }
-    for (int c = 0; c < pt.path_count; ++c) {
-      ok = ok && check_jacobian(instances_[pt.path_first + c]);
-    }
-  }
+  ok = check_mapped_points(&Impl::check_jacobian);
   auto eval = [&](int i) {
     if (i < 0) return;
     const Instance& inst = instances_[i];

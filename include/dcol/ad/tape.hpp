@@ -197,18 +197,18 @@ inline TapeVar& TapeVar::operator/=(const TapeVar& b) {
 
 // Mixed double operands resolve through the implicit constructor except where that would be
 // ambiguous with the built-in operators, so spell them out.
-#define DCOL_AD_TAPE_MIXED(op)                             \
-  inline TapeVar operator op(const TapeVar& a, double b) { \
-    return a op TapeVar(b);                                \
-  }                                                        \
-  inline TapeVar operator op(double a, const TapeVar& b) { \
-    return TapeVar(a) op b;                                \
+// (Comparisons too, below.)
+#define DCOL_AD_TAPE_MIXED(result, op)                    \
+  inline result operator op(const TapeVar& a, double b) { \
+    return a op TapeVar(b);                               \
+  }                                                       \
+  inline result operator op(double a, const TapeVar& b) { \
+    return TapeVar(a) op b;                               \
   }
-DCOL_AD_TAPE_MIXED(+)
-DCOL_AD_TAPE_MIXED(-)
-DCOL_AD_TAPE_MIXED(*)
-DCOL_AD_TAPE_MIXED(/)
-#undef DCOL_AD_TAPE_MIXED
+DCOL_AD_TAPE_MIXED(TapeVar, +)
+DCOL_AD_TAPE_MIXED(TapeVar, -)
+DCOL_AD_TAPE_MIXED(TapeVar, *)
+DCOL_AD_TAPE_MIXED(TapeVar, /)
 
 inline bool operator<(const TapeVar& a, const TapeVar& b) {
   return detail::guard(GuardTest::kLess, a, b, a.v < b.v);
@@ -228,20 +228,13 @@ inline bool operator==(const TapeVar& a, const TapeVar& b) {
 inline bool operator!=(const TapeVar& a, const TapeVar& b) {
   return !detail::guard(GuardTest::kEqual, a, b, a.v == b.v);
 }
-#define DCOL_AD_TAPE_COMPARE_MIXED(op)                  \
-  inline bool operator op(const TapeVar& a, double b) { \
-    return a op TapeVar(b);                             \
-  }                                                     \
-  inline bool operator op(double a, const TapeVar& b) { \
-    return TapeVar(a) op b;                             \
-  }
-DCOL_AD_TAPE_COMPARE_MIXED(<)
-DCOL_AD_TAPE_COMPARE_MIXED(<=)
-DCOL_AD_TAPE_COMPARE_MIXED(>)
-DCOL_AD_TAPE_COMPARE_MIXED(>=)
-DCOL_AD_TAPE_COMPARE_MIXED(==)
-DCOL_AD_TAPE_COMPARE_MIXED(!=)
-#undef DCOL_AD_TAPE_COMPARE_MIXED
+DCOL_AD_TAPE_MIXED(bool, <)
+DCOL_AD_TAPE_MIXED(bool, <=)
+DCOL_AD_TAPE_MIXED(bool, >)
+DCOL_AD_TAPE_MIXED(bool, >=)
+DCOL_AD_TAPE_MIXED(bool, ==)
+DCOL_AD_TAPE_MIXED(bool, !=)
+#undef DCOL_AD_TAPE_MIXED
 
 // A template so that value(double) never converts its argument to a TapeVar.
 template <class S, std::enable_if_t<std::is_same_v<S, TapeVar>, int> = 0>

@@ -18,7 +18,7 @@ class ThreadPool {
   // `threads` >= 1 is the number of threads that work in a run, the caller's included; 0 means
   // one per hardware thread.
   explicit ThreadPool(int threads) {
-    if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    threads = resolve(threads);
     workers_.reserve(static_cast<std::size_t>(threads - 1));
     for (int t = 1; t < threads; ++t) workers_.emplace_back([this, t] { work(t); });
   }
@@ -34,6 +34,13 @@ class ThreadPool {
   ThreadPool& operator=(const ThreadPool&) = delete;
 
   int size() const { return static_cast<int>(workers_.size()) + 1; }
+
+  // The number of threads a request for `threads` means: itself when positive, else one per
+  // hardware thread (at least 1).
+  static int resolve(int threads) {
+    return threads > 0 ? threads
+                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  }
 
   // Calls task(i, thread) once for every i in [0, count), thread in [0, size()) naming the thread
   // that runs it (thread 0 is the caller), and returns when all calls have returned. Calls on one

@@ -1,6 +1,7 @@
 #include "dcol/continuation.hpp"
 
 #include <chrono>
+#include <cmath>
 
 #include "dcol/core/error.hpp"
 #include "dcol/solution/simulation.hpp"
@@ -66,6 +67,40 @@ ContinuationResult solve_continuation(const std::vector<ContinuationStage>& stag
   result.succeeded = true;
   result.message = "all " + std::to_string(stages.size()) + " stages solved";
   return result;
+}
+
+solution::Solution secant_prediction(const solution::Solution& older, double older_value,
+                                     const solution::Solution& newer, double newer_value,
+                                     double value) {
+  const nlp::StartPoint& a = older.nlp;
+  const nlp::StartPoint& b = newer.nlp;
+  const double step = newer_value - older_value;
+  const double theta = (value - newer_value) / step;
+  const bool same_layout = a.x.size() == b.x.size() &&
+                           a.constraint_multipliers.size() == b.constraint_multipliers.size() &&
+                           a.bound_lower_multipliers.size() == b.bound_lower_multipliers.size() &&
+                           a.bound_upper_multipliers.size() == b.bound_upper_multipliers.size();
+  if (!same_layout || step == 0.0 || !std::isfinite(theta)) return newer;
+  solution::Solution predicted = newer;
+  nlp::StartPoint& p = predicted.nlp;
+  p.x += theta * (b.x - a.x);
+  p.constraint_multipliers += theta * (b.constraint_multipliers - a.constraint_multipliers);
+  p.bound_lower_multipliers =
+      (p.bound_lower_multipliers + theta * (b.bound_lower_multipliers - a.bound_lower_multipliers))
+          .cwiseMax(0.0);
+  p.bound_upper_multipliers =
+      (p.bound_upper_multipliers + theta * (b.bound_upper_multipliers - a.bound_upper_multipliers))
+          .cwiseMax(0.0);
+  return predicted;
+}
+
+nlp::SolverOptions neighbour_solver_options(nlp::SolverOptions base) {
+  base.ipopt.emplace("mu_init", 1e-8);
+  for (const char* name : {"warm_start_bound_push", "warm_start_bound_frac",
+                           "warm_start_slack_bound_push", "warm_start_slack_bound_frac"}) {
+    base.ipopt.emplace(name, 1e-5);
+  }
+  return base;
 }
 
 }  // namespace dcol

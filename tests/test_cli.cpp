@@ -617,6 +617,26 @@ TEST(CliSweep, MembersInTwoProcessesAndTheSummary) {
   const auto warm = csv_rows(read_text(dir + "/one/summary.csv"));
   EXPECT_LT(std::stoi(warm[4][4]), std::stoi(rows[4][4]) + 1);
   EXPECT_LT(std::stoi(warm[3][4]), std::stoi(rows[3][4]));
+  EXPECT_EQ(YAML::LoadFile(dir + "/one/summary.json")["warm_start"].as<std::string>(), "neighbour");
+  // Secant starts: from the third member on, the line through the two members before.
+  write_text(dir + "/secant.yaml",
+             "model: brachistochrone\ngrid: {intervals: 30}\n"
+             "solver: {tolerance: 1e-10}\n"
+             "sweep: {argument: xf, values: [0.5, 1, 1.5, 2], warm_start: secant}\n");
+  const CliRun secant = run({"solve", dir + "/secant.yaml", "-o", dir + "/secant", "--no-plots"});
+  ASSERT_EQ(secant.code, 0) << secant.out << secant.err;
+  EXPECT_THAT(secant.err, HasSubstr("member 4/4: xf = 2, from the secant through members 2 and 3"));
+  EXPECT_EQ(YAML::LoadFile(dir + "/secant/summary.json")["warm_start"].as<std::string>(), "secant");
+  const YAML::Node by_secant = YAML::LoadFile(dir + "/secant/member_4_2/result.json")["sweep"];
+  EXPECT_EQ(by_secant["warm_start_from"].as<int>(), 3);
+  EXPECT_EQ(by_secant["secant_from"].as<int>(), 2);
+  EXPECT_TRUE(
+      YAML::LoadFile(dir + "/secant/member_2_1/result.json")["sweep"]["secant_from"].IsNull());
+  const auto secant_rows = csv_rows(read_text(dir + "/secant/summary.csv"));
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_NEAR(std::stod(secant_rows[static_cast<std::size_t>(k + 1)][3]),
+                std::sqrt(dcol::models::kPi * xf[k]), 1e-7);
+  }
   // A member's folder simulates as its own member's problem.
   const CliRun sim = run({"simulate", dir + "/one/member_4_2", "-q"});
   EXPECT_EQ(sim.code, 0) << sim.err;

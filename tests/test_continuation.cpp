@@ -2,6 +2,8 @@
 // the nodes.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "dcol/continuation.hpp"
 #include "dcol/models/validation.hpp"
 #include "dcol/solution/constraint_check.hpp"
@@ -73,6 +75,66 @@ TEST(Continuation, StagesCanRefine) {
   ASSERT_TRUE(r.succeeded) << r.message;
   EXPECT_FALSE(r.stages[1].refinement.empty());
   EXPECT_EQ(r.stages[1].refinement_stop, "tolerance met");
+}
+
+// Minimum energy for x'' = u rest to rest over `distance` in 1 s: a linear-quadratic problem, so
+// the NLP's solution (values and multipliers) is linear in the distance.
+dcol::ocp::Problem energy_over(double distance) {
+  auto p = dcol::models::double_integrator_min_energy();
+  p.phase(0).fix_final_state(Eigen::Vector2d(distance, 0.0));
+  return p;
+}
+
+TEST(SecantPrediction, IsExactAlongALinearFamily) {
+  const auto one = dcol::solve(energy_over(1.0), hs(8));
+  const auto two = dcol::solve(energy_over(2.0), hs(8), one);
+  const auto three = dcol::solve(energy_over(3.0), hs(8), two);
+  ASSERT_TRUE(one.succeeded() && two.succeeded() && three.succeeded());
+  const auto predicted = dcol::secant_prediction(one, 1.0, two, 2.0, 3.0);
+  const double scale = three.nlp.x.cwiseAbs().maxCoeff();
+  EXPECT_LT((predicted.nlp.x - three.nlp.x).cwiseAbs().maxCoeff(), 1e-7 * scale);
+  const VectorXd& lambda = three.nlp.constraint_multipliers;
+  EXPECT_LT((predicted.nlp.constraint_multipliers - lambda).cwiseAbs().maxCoeff(),
+            1e-7 * lambda.cwiseAbs().maxCoeff());
+  // Started there with the neighbour options, the solver only confirms the optimum.
+  dcol::SolveOptions close = hs(8);
+  close.solver = dcol::neighbour_solver_options(close.solver);
+  const auto from_prediction = dcol::solve(energy_over(3.0), close, predicted);
+  ASSERT_TRUE(from_prediction.succeeded()) << from_prediction.message;
+  EXPECT_NEAR(from_prediction.objective, three.objective, 1e-9 * three.objective);
+  EXPECT_LE(from_prediction.iterations, 2);
+  EXPECT_LT(from_prediction.iterations, three.iterations);
+}
+
+TEST(SecantPrediction, KeepsBoundMultipliersNonNegativeAndNeedsOneLayout) {
+  dcol::solution::Solution older, newer;
+  older.nlp.x = VectorXd::Constant(3, 1.0);
+  newer.nlp.x = VectorXd::Constant(3, 2.0);
+  older.nlp.constraint_multipliers = VectorXd::Constant(2, 4.0);
+  newer.nlp.constraint_multipliers = VectorXd::Constant(2, 1.0);
+  older.nlp.bound_lower_multipliers = VectorXd::Constant(3, 1.0);
+  newer.nlp.bound_lower_multipliers = VectorXd::Constant(3, 0.5);
+  older.nlp.bound_upper_multipliers = VectorXd::Zero(3);
+  newer.nlp.bound_upper_multipliers = VectorXd::Constant(3, 0.25);
+  const auto p = dcol::secant_prediction(older, 0.0, newer, 1.0, 3.0);  // two steps on
+  EXPECT_EQ(p.nlp.x, VectorXd::Constant(3, 4.0));
+  EXPECT_EQ(p.nlp.constraint_multipliers, VectorXd::Constant(2, -5.0));  // free in sign
+  EXPECT_EQ(p.nlp.bound_lower_multipliers, VectorXd::Zero(3));           // -0.5 clamped
+  EXPECT_EQ(p.nlp.bound_upper_multipliers, VectorXd::Constant(3, 0.75));
+  // Another layout, or values that do not define a secant: the newer solution as it is.
+  dcol::solution::Solution other = older;
+  other.nlp.x = VectorXd::Constant(4, 1.0);
+  EXPECT_EQ(dcol::secant_prediction(other, 0.0, newer, 1.0, 2.0).nlp.x, newer.nlp.x);
+  EXPECT_EQ(dcol::secant_prediction(older, 1.0, newer, 1.0, 2.0).nlp.x, newer.nlp.x);
+  EXPECT_EQ(dcol::secant_prediction(older, 0.0, newer, 1.0, NAN).nlp.x, newer.nlp.x);
+}
+
+TEST(NeighbourSolverOptions, KeepsOptionsAlreadyGiven) {
+  dcol::nlp::SolverOptions base;
+  base.ipopt["mu_init"] = 1e-3;
+  const auto o = dcol::neighbour_solver_options(base);
+  EXPECT_EQ(std::get<double>(o.ipopt.at("mu_init")), 1e-3);
+  EXPECT_EQ(std::get<double>(o.ipopt.at("warm_start_bound_push")), 1e-5);
 }
 
 TEST(ConstraintCheck, ViolationsBetweenNodesAreVisible) {

@@ -886,7 +886,7 @@ TEST(ProblemFileRoute, SweepsBuildTheMemberAsked) {
   ASSERT_TRUE(f.sweep);
   EXPECT_EQ(f.sweep->argument, "xf");
   EXPECT_EQ(f.sweep->values, (std::vector<double>{0.5, 1.0, dcol::models::kPi / 2}));
-  EXPECT_TRUE(f.sweep->neighbour_warm_start);
+  EXPECT_EQ(f.sweep->warm_start, dcol::io::SweepWarmStart::kNeighbour);
   EXPECT_EQ(f.sweep->stages, (std::vector<std::string>{"test"}));
   EXPECT_EQ(f.sweep_member, 0);
   EXPECT_EQ(f.problem.phase(0).final_state_lower()[0], 0.5);
@@ -896,9 +896,14 @@ TEST(ProblemFileRoute, SweepsBuildTheMemberAsked) {
   EXPECT_DOUBLE_EQ(g.problem.phase(0).final_state_lower()[0], dcol::models::kPi / 2);
   third.sweep_member = 3;
   EXPECT_THROW(dcol::io::parse_problem_file(text, "test.yaml", third), dcol::InputError);
-  EXPECT_FALSE(parse("model: brachistochrone\nsweep: {argument: g, values: [1], warm_start: "
-                     "none}\n")
-                   .sweep->neighbour_warm_start);
+  EXPECT_EQ(parse("model: brachistochrone\nsweep: {argument: g, values: [1], warm_start: "
+                  "none}\n")
+                .sweep->warm_start,
+            dcol::io::SweepWarmStart::kNone);
+  EXPECT_EQ(parse("model: brachistochrone\nsweep: {argument: g, values: [1], warm_start: "
+                  "secant}\n")
+                .sweep->warm_start,
+            dcol::io::SweepWarmStart::kSecant);
   // A constant of a model of expressions, in every stage; the sweep overrides a stage's value.
   dcol::io::ParseOptions second;
   second.sweep_member = 1;
@@ -938,10 +943,11 @@ TEST(ProblemFileRoute, SweepErrorsArePositioned) {
               HasSubstr("expected a list for 'values' of 'sweep', got '1'"));
   EXPECT_THAT(first_line(error_of(m + "sweep: {argument: xf}\n")),
               HasSubstr("test.yaml:2:8: missing required key 'values' in 'sweep'"));
-  EXPECT_THAT(first_line(error_of(m + "sweep: {argument: xf, values: [1], warm_start: "
-                                      "neighbor}\n")),
-              HasSubstr("'warm_start' of 'sweep' must be neighbour or none, got 'neighbor' (did "
-                        "you mean 'neighbour'?)"));
+  EXPECT_THAT(
+      first_line(error_of(m + "sweep: {argument: xf, values: [1], warm_start: "
+                              "neighbor}\n")),
+      HasSubstr("'warm_start' of 'sweep' must be neighbour, secant or none, got 'neighbor' (did "
+                "you mean 'neighbour'?)"));
   EXPECT_THAT(first_line(error_of(m + "sweep: {argumnt: xf, values: [1]}\n")),
               HasSubstr("unknown key 'argumnt' in 'sweep' (did you mean 'argument'?)"));
   // A value that a member's model rejects names the member, at the value.
@@ -970,7 +976,7 @@ TEST(ProblemFileRoute, TheShuttleFilesParse) {
   EXPECT_EQ(table.sweep->argument, "q3_initial");
   EXPECT_EQ(table.sweep->values, (std::vector<double>{2.205, 2.204, 2.202, 2.150, 2.100, 2.050,
                                                       2.000, 1.950, 1.930, 1.925, 1.900}));
-  EXPECT_TRUE(table.sweep->neighbour_warm_start);
+  EXPECT_EQ(table.sweep->warm_start, dcol::io::SweepWarmStart::kSecant);
   EXPECT_EQ(table.stages[0].arguments.number("q3_initial"), 2.205);
   EXPECT_EQ(table.stages[0].arguments.number("wall"), 1.0);
 

@@ -84,29 +84,39 @@ TEST(ShuttleWall, DerivativesMatchFiniteDifferences) {
 }
 
 // Table 1: minimum energy at t_f = 100 s on 23 intervals (24 grid points), q3(0) from 2.205 down
-// to 1.9, each member warm-started from its neighbour. The references are this route's optima
-// (a regression check: another route may reach other local optima; see the README). The cold
-// first member is sensitive to the last bits of the derivatives: the Hessian's evaluation order
-// alone moves it between neighbouring optima, and the warm starts carry that down the family.
+// to 1.9, as table1.yaml runs it: the second member from the first's solution, every later one
+// from the secant through the two before it, with the neighbour solver options. The references
+// are this route's optima (a regression check: another route may reach other local optima; see
+// the README). The cold first member is sensitive to the last bits of the derivatives: the
+// Hessian's evaluation order alone moves it between neighbouring optima, and the warm starts
+// carry that down the family.
 TEST(ShuttleTable1, FamilyConvergesToTheStoredOptima) {
   const ShuttleArm arm;
   const double reference[11] = {5.3070345e7, 5.3084951e7, 5.3114747e7, 5.3997591e7,
                                 5.5008762e7, 5.6067364e7, 5.6895322e7, 5.7291326e7,
                                 5.7334521e7, 5.7336167e7, 5.7291176e7};
-  dcol::solution::Solution previous;
-  auto options = grid(23);
-  options.verify_by_simulation = false;
+  const auto& q3 = dcol::models::shuttle_arm::kTable1InitialQ3;
+  dcol::solution::Solution older, newer;
+  auto cold = grid(23);
+  cold.verify_by_simulation = false;
+  auto warm = cold;
+  warm.solver = dcol::neighbour_solver_options(warm.solver);
   for (int i = 0; i < 11; ++i) {
     ShuttleProblemOptions po;
-    po.q3_initial = dcol::models::shuttle_arm::kTable1InitialQ3[i];
+    po.q3_initial = q3[i];
     const auto problem = dcol::models::shuttle_min_energy(arm, po);
-    const auto s = i == 0 ? dcol::solve(problem, options) : dcol::solve(problem, options, previous);
+    const auto s =
+        i == 0   ? dcol::solve(problem, cold)
+        : i == 1 ? dcol::solve(problem, warm, newer)
+                 : dcol::solve(problem, warm,
+                               dcol::secant_prediction(older, q3[i - 2], newer, q3[i - 1], q3[i]));
     ASSERT_TRUE(s.succeeded()) << "q3(0) = " << po.q3_initial << ": " << s.message;
     EXPECT_NEAR(s.objective / reference[i], 1.0, 1e-6) << "q3(0) = " << po.q3_initial;
     // Constraints hold at the nodes; the wall is active somewhere for the first members, whose
     // satellite starts touching it.
     EXPECT_GE(s.margins.empty() ? 0.0 : s.margins[0].min_margin_nodes, -1e-6);
-    previous = s;
+    older = std::move(newer);
+    newer = s;
   }
 }
 

@@ -403,11 +403,14 @@ OutputReport write_outputs(const io::ProblemFile& file, const solution::Solution
       w.field("value", m.value);
       w.field("member", m.member);
       w.field("members", m.members);
-      w.key("warm_start_from");
-      if (m.warm_start_from > 0) {
-        w.value(m.warm_start_from);
-      } else {
-        w.value(std::numeric_limits<double>::quiet_NaN());
+      for (const auto& [key, from] : {std::pair{"warm_start_from", m.warm_start_from},
+                                      std::pair{"secant_from", m.secant_from}}) {
+        w.key(key);
+        if (from > 0) {
+          w.value(from);
+        } else {
+          w.value(std::numeric_limits<double>::quiet_NaN());
+        }
       }
       w.field("iterations", m.iterations);
       w.end_object();

@@ -24,6 +24,7 @@ struct SweepMember {
   std::string argument;
   double value = 0.0;
   int warm_start_from = 0;  // the member whose first-stage solution started this one; 0: none
+  int secant_from = 0;      // with a secant start, the member before that one; 0: none
   int iterations = 0;       // over the member's stages and refinement rounds
 };
 

@@ -20,6 +20,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "dcol/continuation.hpp"
 #include "dcol/core/error.hpp"
 #include "dcol/core/thread_pool.hpp"
 #include "dcol/core/version.hpp"
@@ -45,6 +46,30 @@ std::string value_text(double v) {
 }
 
 // member_<k>_<value>, k 1-based and zero-padded to the width of the member count.
+const char* warm_start_name(io::SweepWarmStart w) {
+  switch (w) {
+    case io::SweepWarmStart::kNeighbour:
+      return "neighbour";
+    case io::SweepWarmStart::kSecant:
+      return "secant";
+    case io::SweepWarmStart::kNone:
+      break;
+  }
+  return "none";
+}
+
+const char* warm_start_text(io::SweepWarmStart w) {
+  switch (w) {
+    case io::SweepWarmStart::kNeighbour:
+      return "neighbour warm starts";
+    case io::SweepWarmStart::kSecant:
+      return "secant warm starts";
+    case io::SweepWarmStart::kNone:
+      break;
+  }
+  return "cold starts";
+}
+
 std::string member_folder(int member, int members, double value) {
   const int width = static_cast<int>(std::to_string(members).size());
   std::string k = std::to_string(member);
@@ -115,8 +140,10 @@ void run_members(const SolveArgs& args, const io::ProblemFile& file, int first, 
   const io::Sweep& sweep = *file.sweep;
   const int members = static_cast<int>(sweep.values.size());
   std::ostream* progress_stream = args.verbosity.quiet ? nullptr : &err;
-  std::optional<solution::Solution> neighbour;
-  int neighbour_member = 0;
+  // The last two members solved in this process, for neighbour and secant starts.
+  std::optional<solution::Solution> neighbour, before_neighbour;
+  int neighbour_member = 0, before_member = 0;
+  double neighbour_value = 0.0, before_value = 0.0;
   // A member's plots render while the next members solve, in as many gnuplot processes as this
   // process has evaluation threads.
   PlotQueue plots(ThreadPool::resolve(args.overrides.threads.value_or(1)));
@@ -138,11 +165,28 @@ void run_members(const SolveArgs& args, const io::ProblemFile& file, int first, 
     m.argument = sweep.argument;
     m.value = value;
     m.warm_start_from = neighbour ? neighbour_member : 0;
+    std::optional<solution::Solution> start;
+    if (neighbour) {
+      const bool secant = sweep.warm_start == io::SweepWarmStart::kSecant && before_neighbour;
+      start = secant ? secant_prediction(*before_neighbour, before_value, *neighbour,
+                                         neighbour_value, value)
+                     : *neighbour;
+      m.secant_from = secant ? before_member : 0;
+      // The start is the neighbour's exact optimum (or its secant) on the same NLP unless the
+      // first stage refines its grid; then its values and multipliers are mapped.
+      io::StageFile& first_stage = member.stages.front();
+      if (!first_stage.refinement) {
+        first_stage.solve.solver = neighbour_solver_options(first_stage.solve.solver);
+      }
+    }
     if (progress_stream != nullptr) {
       *progress_stream << "member " << k << "/" << members << ": " << sweep.argument << " = "
                        << value_text(value) << ", from "
-                       << (neighbour ? "member " + std::to_string(neighbour_member)
-                                     : std::string("a cold start"))
+                       << (m.secant_from > 0
+                               ? "the secant through members " + std::to_string(m.secant_from) +
+                                     " and " + std::to_string(neighbour_member)
+                           : neighbour ? "member " + std::to_string(neighbour_member)
+                                       : std::string("a cold start"))
                        << "\n";
     }
     Progress progress;
@@ -154,8 +198,7 @@ void run_members(const SolveArgs& args, const io::ProblemFile& file, int first, 
     request.started = t0;
     request.member = m;
     request.plot_queue = &plots;
-    const RouteRun run =
-        solve_and_write(member, neighbour ? &*neighbour : nullptr, progress, request);
+    const RouteRun run = solve_and_write(member, start ? &*start : nullptr, progress, request);
     if (!run.written) {
       write_failure(member, request.folder, m,
                     run.route.evaluation_error +
@@ -163,9 +206,14 @@ void run_members(const SolveArgs& args, const io::ProblemFile& file, int first, 
                     seconds_since(t0));
     }
     const auto& stages = run.route.result.stages;
-    if (sweep.neighbour_warm_start && !stages.empty() && stages.front().solution.succeeded()) {
+    if (sweep.warm_start != io::SweepWarmStart::kNone && !stages.empty() &&
+        stages.front().solution.succeeded()) {
+      before_neighbour = std::move(neighbour);
+      before_value = neighbour_value;
+      before_member = neighbour_member;
       neighbour = stages.front().solution;
       neighbour_member = k;
+      neighbour_value = value;
     }
     if (progress_stream != nullptr) {
       *progress_stream << "member " << k << "/" << members << ": ";
@@ -339,7 +387,7 @@ void write_summary_files(const std::string& folder, const io::ProblemFile& file,
   w.field("hash", file.hash);
   w.field("argument", sweep.argument);
   w.field("stages", sweep.stages);
-  w.field("warm_start", sweep.neighbour_warm_start ? "neighbour" : "none");
+  w.field("warm_start", warm_start_name(sweep.warm_start));
   w.field("processes", processes);
   w.key("members").begin_array();
   for (const Row& r : rows) {
@@ -410,7 +458,7 @@ int sweep_command(const SolveArgs& args, const io::ProblemFile& file, std::ostre
       err << ")";
     }
     err << ", members " << first << "-" << last << " of " << members << ", "
-        << (sweep.neighbour_warm_start ? "neighbour warm starts" : "cold starts") << ", " << jobs
+        << warm_start_text(sweep.warm_start) << ", " << jobs
         << (jobs == 1 ? " process" : " processes") << "\n";
   }
   int code = kSolved;

@@ -47,4 +47,24 @@ struct ContinuationResult {
 ContinuationResult solve_continuation(const std::vector<ContinuationStage>& stages,
                                       const solution::Solution* start = nullptr);
 
+// Along a family of problems indexed by one value, the start for the member at `value` predicted
+// from the two members solved before it (a secant, first-order predictor): their NLP points
+// (values and multipliers) extrapolated linearly in the value,
+//   z = z_newer + theta (z_newer - z_older),  theta = (value - newer_value) / (newer_value -
+//   older_value),
+// with the bound multipliers kept >= 0 (values outside their bounds are pushed in by the solver).
+// Only the NLP point moves: a start on the same layout uses it, one on another mesh maps the
+// newer member's trajectories. Returns `newer` unchanged when the two layouts differ or the
+// values do not define a secant (equal, or not finite).
+solution::Solution secant_prediction(const solution::Solution& older, double older_value,
+                                     const solution::Solution& newer, double newer_value,
+                                     double value);
+
+// Solver options for a start at a neighbouring member's solution on the same NLP (values and
+// multipliers): a small initial barrier parameter (1e-8) and values kept 1e-5 inside their
+// bounds. The default warm start (barrier 1e-6, values 1e-9 inside) suits starts mapped from
+// another mesh; from a neighbour's exact optimum it spends its first iterations on steps cut
+// short at bounds. Options already in base.ipopt are kept.
+nlp::SolverOptions neighbour_solver_options(nlp::SolverOptions base = {});
+
 }  // namespace dcol

@@ -82,7 +82,7 @@ const std::vector<std::string> kRefinementKeys = {
 const std::vector<std::string> kCriterionNames = {"relative", "defect"};
 const std::vector<std::string> kSeedKeys = {"from"};
 const std::vector<std::string> kSweepKeys = {"argument", "values", "warm_start"};
-const std::vector<std::string> kWarmStartNames = {"neighbour", "none"};
+const std::vector<std::string> kWarmStartNames = {"neighbour", "secant", "none"};
 constexpr int kMaxRefinementRounds = 1000;
 constexpr int kMaxInsert = 1000;
 constexpr std::size_t kMaxSweepValues = 100000;
@@ -1896,11 +1896,16 @@ class Parser {
     }
     if (n["warm_start"]) {
       const std::string w = scalar(n["warm_start"], "'warm_start' of 'sweep'");
-      if (w != "neighbour" && w != "none") {
-        fail(n["warm_start"], "'warm_start' of 'sweep' must be neighbour or none, got '" + w + "'" +
-                                  suggestion(w, kWarmStartNames));
+      if (w == "neighbour") {
+        s.warm_start = SweepWarmStart::kNeighbour;
+      } else if (w == "secant") {
+        s.warm_start = SweepWarmStart::kSecant;
+      } else if (w == "none") {
+        s.warm_start = SweepWarmStart::kNone;
+      } else {
+        fail(n["warm_start"], "'warm_start' of 'sweep' must be neighbour, secant or none, got '" +
+                                  w + "'" + suggestion(w, kWarmStartNames));
       }
-      s.neighbour_warm_start = w == "neighbour";
     }
     file_.sweep = std::move(s);
   }

@@ -1,6 +1,7 @@
-# The paper's Table 1: minimum energy at tf = 100 s for the family of elbow angles q3(0), each
-# member started from the solution of the one before it (neighbour warm starts), the bay-wall
-# constraint on, separated Hermite-Simpson on 23 intervals (24 grid points).
+# The paper's Table 1: minimum energy at tf = 100 s for the family of elbow angles q3(0), the
+# bay-wall constraint on, separated Hermite-Simpson on 23 intervals (24 grid points). The first
+# member starts from the linear guess, the second from the first's solution, every later one from
+# the secant through the two before it (values and multipliers extrapolated in q3(0)).
 #   dcol solve data/problems/shuttle/table1.yaml [-j N]
 # writes results/shuttle_table1/member_K_VALUE/ and summary.csv, summary.json.
 name: shuttle_table1
@@ -12,4 +13,4 @@ grid: {scheme: hermite-simpson, intervals: 23}
 sweep:
   argument: q3_initial
   values: [2.205, 2.204, 2.202, 2.150, 2.100, 2.050, 2.000, 1.950, 1.930, 1.925, 1.900]
-  warm_start: neighbour
+  warm_start: secant

@@ -74,12 +74,15 @@ struct StageFile {
   std::vector<ExpressionSource> expressions;
 };
 
+// How a sweep's members start: cold; from the first-stage solution of the member before; or from
+// the secant through the two members before (continuation.hpp's secant_prediction).
+enum class SweepWarmStart { kNone, kNeighbour, kSecant };
+
 // `sweep`: a family of routes that differ in one number.
 struct Sweep {
   std::string argument;  // a numeric argument of a built-in model, or a constant
   std::vector<double> values;
-  // Each member starts from the first-stage solution of the member before it (else: cold).
-  bool neighbour_warm_start = true;
+  SweepWarmStart warm_start = SweepWarmStart::kNeighbour;
   std::vector<std::string> stages;  // the names of the stages that take the argument
 };
 

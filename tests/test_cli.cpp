@@ -699,12 +699,41 @@ TEST(CliSweep, ExitCodeOneUnlessEveryMemberSolves) {
 }
 
 TEST(CliShuttle, TheShuttleFilesCheck) {
-  // Only validation and the derivatives at the guess (or the seed): the shuttle solves are the
-  // lead's tests.
-  for (const char* f : {"min_energy", "table1", "min_time", "min_time_seeded"}) {
+  // Only validation and the derivatives at the guess (or the seed); the family's file is solved
+  // below, the other shuttle solves are the library's tests.
+  for (const char* f : {"min_energy", "table1", "table1_direct", "min_time", "min_time_seeded",
+                        "min_time_paper_route"}) {
     const CliRun r = run({"check", problem(std::string("shuttle/") + f + ".yaml"), "-q"});
     EXPECT_EQ(r.code, 0) << f << "\n" << r.out << r.err;
     EXPECT_EQ(r.out, "check passed\n") << f;
+  }
+}
+
+// Table 1 as the shipped file runs it: the first member by continuation (energy without the wall,
+// then with it), the others at the wall stage from the secant through the two members before. The
+// references are this route's optima (a regression check; table1_direct.yaml's route reaches
+// another branch, tested in test_shuttle_problems).
+TEST(CliShuttle, Table1FileReachesTheStoredOptima) {
+  const std::string dir = temp_dir("table1");
+  const CliRun r = run({"solve", problem("shuttle/table1.yaml"), "-o", dir, "--no-plots"});
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_THAT(r.out, HasSubstr("11 of 11 members solved"));
+  EXPECT_THAT(r.err, HasSubstr("member 3/11: q3_initial = 2.202, from the secant through members "
+                               "1 and 2 at stage 'wall'"));
+  const double reference[11] = {4.1444802e7, 4.1458385e7, 4.1485415e7, 4.2125032e7,
+                                4.2626769e7, 4.3020718e7, 4.3307675e7, 4.3487670e7,
+                                4.3527694e7, 4.3534885e7, 4.3544546e7};
+  const YAML::Node summary = YAML::LoadFile(dir + "/summary.json");
+  ASSERT_EQ(summary["members"].size(), 11u);
+  for (std::size_t k = 0; k < 11; ++k) {
+    const YAML::Node m = summary["members"][k];
+    EXPECT_EQ(m["status"].as<std::string>(), "solved");
+    EXPECT_NEAR(m["objective"].as<double>() / reference[k], 1.0, 1e-6) << "member " << k + 1;
+    // The first member runs both stages; the others the wall stage only.
+    const YAML::Node stages = YAML::LoadFile(dir + "/" + m["folder"].as<std::string>() +
+                                             "/result.json")["continuation"]["stages"];
+    ASSERT_EQ(stages.size(), k == 0 ? 2u : 1u) << "member " << k + 1;
+    EXPECT_EQ(stages[stages.size() - 1]["name"].as<std::string>(), "wall");
   }
 }
 

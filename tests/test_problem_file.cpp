@@ -922,6 +922,29 @@ TEST(ProblemFileRoute, SweepsBuildTheMemberAsked) {
       "sweep: {argument: xf, values: [3]}\n");
   EXPECT_EQ(s.sweep->stages, (std::vector<std::string>{"mine"}));
   EXPECT_EQ(s.problem.phase(0).final_state_lower()[0], 3.0);
+  EXPECT_EQ(s.sweep->from_stage, 0);
+  // Warm members may start at a later stage.
+  const ProblemFile later = parse(
+      "model: {builtin: brachistochrone}\n"
+      "continuation:\n  - {name: other, model: double_integrator_min_time}\n  - {name: mine}\n"
+      "sweep: {argument: xf, values: [3, 4], from_stage: mine}\n");
+  EXPECT_EQ(later.sweep->from_stage, 1);
+}
+
+TEST(ProblemFileRoute, FromStageErrorsArePositioned) {
+  const std::string route =
+      "model: {builtin: brachistochrone}\n"
+      "continuation:\n  - {name: mine}\n  - {name: other, model: double_integrator_min_time}\n";
+  EXPECT_EQ(first_line(error_of(route + "sweep: {argument: xf, values: [3], from_stage: mien}\n")),
+            "test.yaml:5:48: 'from_stage' of 'sweep' names no stage: 'mien' (did you mean "
+            "'mine'?); the stages are: mine, other");
+  EXPECT_EQ(first_line(error_of(route + "sweep: {argument: xf, values: [3], from_stage: other}\n")),
+            "test.yaml:5:48: the sweep argument 'xf' is taken only by stages before "
+            "'from_stage' 'other' (mine): the warm members would all solve the same problem");
+  EXPECT_THAT(first_line(error_of(route + "sweep: {argument: xf, values: [3], warm_start: none, "
+                                          "from_stage: mine}\n")),
+              HasSubstr("'from_stage' of 'sweep' needs warm starts ('warm_start' neighbour or "
+                        "secant): cold members run every stage"));
 }
 
 TEST(ProblemFileRoute, SweepErrorsArePositioned) {
@@ -977,8 +1000,20 @@ TEST(ProblemFileRoute, TheShuttleFilesParse) {
   EXPECT_EQ(table.sweep->values, (std::vector<double>{2.205, 2.204, 2.202, 2.150, 2.100, 2.050,
                                                       2.000, 1.950, 1.930, 1.925, 1.900}));
   EXPECT_EQ(table.sweep->warm_start, dcol::io::SweepWarmStart::kSecant);
+  // The first member by continuation, free space then the wall; the later ones at the wall stage.
+  ASSERT_EQ(table.stages.size(), 2u);
+  EXPECT_EQ(table.sweep->from_stage, 1);
+  EXPECT_EQ(table.sweep->stages, (std::vector<std::string>{"free-space", "wall"}));
   EXPECT_EQ(table.stages[0].arguments.number("q3_initial"), 2.205);
-  EXPECT_EQ(table.stages[0].arguments.number("wall"), 1.0);
+  EXPECT_EQ(table.stages[0].arguments.number("wall"), 0.0);
+  EXPECT_EQ(table.stages[1].arguments.number("q3_initial"), 2.205);
+  EXPECT_EQ(table.stages[1].arguments.number("wall"), 1.0);
+  const ProblemFile direct = dcol::io::load_problem_file(dir + "table1_direct.yaml");
+  ASSERT_TRUE(direct.sweep);
+  EXPECT_EQ(direct.sweep->values, table.sweep->values);
+  EXPECT_EQ(direct.sweep->from_stage, 0);
+  ASSERT_EQ(direct.stages.size(), 1u);
+  EXPECT_EQ(direct.stages[0].arguments.number("wall"), 1.0);
 
   // The paper's route: energy with the wall at 100 s, then time.
   const ProblemFile paper = dcol::io::load_problem_file(dir + "min_time_paper_route.yaml");

@@ -84,8 +84,8 @@ TEST(ShuttleWall, DerivativesMatchFiniteDifferences) {
 }
 
 // Table 1: minimum energy at t_f = 100 s on 23 intervals (24 grid points), q3(0) from 2.205 down
-// to 1.9, as table1.yaml runs it: the second member from the first's solution, every later one
-// from the secant through the two before it, with the neighbour solver options. The references
+// to 1.9, as table1_direct.yaml runs it: the second member from the first's solution, every later
+// one from the secant through the two before it, with the neighbour solver options. The references
 // are this route's optima (a regression check: another route may reach other local optima; see
 // the README). The cold first member is sensitive to the last bits of the derivatives: the
 // Hessian's evaluation order alone moves it between neighbouring optima, and the warm starts

@@ -134,7 +134,8 @@ void write_failure(const io::ProblemFile& file, const std::string& folder, const
   out << "\n";
 }
 
-// The members first..last in this process, each from its neighbour's first-stage solution.
+// The members first..last in this process, each from its neighbours' solutions of the sweep's
+// from_stage (the first stage by default).
 void run_members(const SolveArgs& args, const io::ProblemFile& file, int first, int last,
                  const std::string& folder, std::ostream& err) {
   const io::Sweep& sweep = *file.sweep;
@@ -166,6 +167,9 @@ void run_members(const SolveArgs& args, const io::ProblemFile& file, int first, 
     m.value = value;
     m.warm_start_from = neighbour ? neighbour_member : 0;
     std::optional<solution::Solution> start;
+    // A warm member runs the route from `from_stage` on; its results' first stage is that one.
+    const int skipped = neighbour ? sweep.from_stage : 0;
+    member.stages.erase(member.stages.begin(), member.stages.begin() + skipped);
     if (neighbour) {
       const bool secant = sweep.warm_start == io::SweepWarmStart::kSecant && before_neighbour;
       start = secant ? secant_prediction(*before_neighbour, before_value, *neighbour,
@@ -187,6 +191,7 @@ void run_members(const SolveArgs& args, const io::ProblemFile& file, int first, 
                                      " and " + std::to_string(neighbour_member)
                            : neighbour ? "member " + std::to_string(neighbour_member)
                                        : std::string("a cold start"))
+                       << (skipped > 0 ? " at stage '" + member.stages.front().name + "'" : "")
                        << "\n";
     }
     Progress progress;
@@ -206,12 +211,13 @@ void run_members(const SolveArgs& args, const io::ProblemFile& file, int first, 
                     seconds_since(t0));
     }
     const auto& stages = run.route.result.stages;
-    if (sweep.warm_start != io::SweepWarmStart::kNone && !stages.empty() &&
-        stages.front().solution.succeeded()) {
+    const std::size_t handed_on = static_cast<std::size_t>(sweep.from_stage - skipped);
+    if (sweep.warm_start != io::SweepWarmStart::kNone && stages.size() > handed_on &&
+        stages[handed_on].solution.succeeded()) {
       before_neighbour = std::move(neighbour);
       before_value = neighbour_value;
       before_member = neighbour_member;
-      neighbour = stages.front().solution;
+      neighbour = stages[handed_on].solution;
       neighbour_member = k;
       neighbour_value = value;
     }

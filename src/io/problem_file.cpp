@@ -81,7 +81,7 @@ const std::vector<std::string> kRefinementKeys = {
     "trapezoidal_first"};
 const std::vector<std::string> kCriterionNames = {"relative", "defect"};
 const std::vector<std::string> kSeedKeys = {"from"};
-const std::vector<std::string> kSweepKeys = {"argument", "values", "warm_start"};
+const std::vector<std::string> kSweepKeys = {"argument", "values", "warm_start", "from_stage"};
 const std::vector<std::string> kWarmStartNames = {"neighbour", "secant", "none"};
 constexpr int kMaxRefinementRounds = 1000;
 constexpr int kMaxInsert = 1000;
@@ -1747,6 +1747,7 @@ class Parser {
                                                     "; the candidates are: " + join(candidates));
       }
       sweep.stages = sweep_stages_;
+      sweep.from_stage = from_stage_index(route);
       if (options_.check_sweep_members) {
         for (int k = 0; k < members; ++k) {
           if (k == member) continue;
@@ -1907,7 +1908,41 @@ class Parser {
                                   w + "'" + suggestion(w, kWarmStartNames));
       }
     }
+    if (n["from_stage"]) {
+      from_stage_name_ = identifier(n["from_stage"], "'from_stage' of 'sweep'");
+      from_stage_node_ = n["from_stage"];
+      if (s.warm_start == SweepWarmStart::kNone) {
+        fail(n["from_stage"],
+             "'from_stage' of 'sweep' needs warm starts ('warm_start' neighbour or "
+             "secant): cold members run every stage");
+      }
+    }
     file_.sweep = std::move(s);
+  }
+
+  // The index of `from_stage` in the route; the sweep's argument must reach it or a later stage,
+  // or the warm members would all solve the same problem.
+  int from_stage_index(const std::vector<StageFile>& route) const {
+    if (from_stage_name_.empty()) return 0;
+    std::vector<std::string> names;
+    for (const StageFile& s : route) names.push_back(s.name);
+    const auto it = std::find(names.begin(), names.end(), from_stage_name_);
+    if (it == names.end()) {
+      fail(from_stage_node_, "'from_stage' of 'sweep' names no stage: '" + from_stage_name_ + "'" +
+                                 suggestion(from_stage_name_, names) +
+                                 "; the stages are: " + join(names));
+    }
+    const int index = static_cast<int>(it - names.begin());
+    const bool reached =
+        std::any_of(sweep_stages_.begin(), sweep_stages_.end(),
+                    [&](const auto& s) { return std::find(it, names.end(), s) != names.end(); });
+    if (!reached) {
+      fail(from_stage_node_, "the sweep argument '" + file_.sweep->argument +
+                                 "' is taken only by stages before 'from_stage' '" +
+                                 from_stage_name_ + "' (" + join(sweep_stages_) +
+                                 "): the warm members would all solve the same problem");
+    }
+    return index;
   }
 
   static std::variant<int, double, std::string> ipopt_value(const std::string& s) {
@@ -1948,6 +1983,8 @@ class Parser {
   std::set<std::string> sweep_models_;
   bool sweep_expressions_ = false;  // some stage is a model of expressions
   FileLocation sweep_argument_location_;
+  std::string from_stage_name_;
+  YAML::Node from_stage_node_;
   std::vector<YAML::Node> sweep_value_nodes_;
   ExpressionCompiler constants_{0};
   std::vector<Constant> constant_list_;

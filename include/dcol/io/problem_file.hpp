@@ -83,6 +83,9 @@ struct Sweep {
   std::string argument;  // a numeric argument of a built-in model, or a constant
   std::vector<double> values;
   SweepWarmStart warm_start = SweepWarmStart::kNeighbour;
+  // A warm-started member skips the stages before this one (`from_stage`, the first by default)
+  // and starts it from the earlier members' solutions of the same stage.
+  int from_stage = 0;
   std::vector<std::string> stages;  // the names of the stages that take the argument
 };
 

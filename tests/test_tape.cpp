@@ -181,6 +181,75 @@ TEST(Tape, FunctionsThatReadValuesAreNotTaped) {
   expect_same_derivatives(taped, duals, Eigen::Vector2d(0.4, -0.6), Eigen::VectorXd::Ones(1), 0.0);
 }
 
+// A Hessian at the point of the workspace's last Jacobian reuses its forward sweep: the result is
+// the same bit for bit as a fresh one, and a Hessian anywhere else does not reuse it.
+TEST(Tape, HessianReusesTheJacobiansSweepOnlyAtItsPoint) {
+  const auto f =
+      dcol::ad::make_ad_function("shuttle_arm", 16, 12, ShuttlePoint{dcol::models::ShuttleArm()});
+  ASSERT_TRUE(f.hessian_reuses_jacobian());
+  EXPECT_GT(f.workspace_bytes(), 16u * 12u * sizeof(double));
+  Eigen::VectorXd z1(16), z2(16), w = Eigen::VectorXd::LinSpaced(12, -1.0, 1.0);
+  z1 << 0.01, -0.02, 0.03, 0.9, 0.4683, 2.0, 1e-3, -2e-3, 1e-3, 0.02, -0.01, 0.03, 300.0, -500.0,
+      700.0, 10.0;
+  z2 = z1;
+  z2[4] += 0.1;
+  z2[10] -= 0.02;
+  const auto hessian_after = [&](const Eigen::VectorXd* jacobian_at, const Eigen::VectorXd& z) {
+    auto ws = f.make_workspace();
+    Eigen::VectorXd out(12), jac(f.jacobian_pattern().size()), hess(f.hessian_pattern().size());
+    if (jacobian_at != nullptr) f.jacobian(ws, jacobian_at->data(), out.data(), jac.data());
+    f.hessian(ws, z.data(), w.data(), hess.data());
+    return hess;
+  };
+  const Eigen::VectorXd fresh1 = hessian_after(nullptr, z1), fresh2 = hessian_after(nullptr, z2);
+  EXPECT_GT((fresh1 - fresh2).cwiseAbs().maxCoeff(), 1e-6);  // the points differ in H
+  EXPECT_EQ(hessian_after(&z1, z1), fresh1);
+  EXPECT_EQ(hessian_after(&z1, z2), fresh2);
+  // Two Hessians in a row at different points, after one Jacobian.
+  auto ws = f.make_workspace();
+  Eigen::VectorXd out(12), jac(f.jacobian_pattern().size()), hess(f.hessian_pattern().size());
+  f.jacobian(ws, z1.data(), out.data(), jac.data());
+  f.hessian(ws, z2.data(), w.data(), hess.data());
+  f.hessian(ws, z1.data(), w.data(), hess.data());
+  EXPECT_EQ(hess, fresh1);
+}
+
+// Where the tape does not hold (a guard fails) the Jacobian comes from the duals, and the Hessian
+// that follows at that point must not reuse the tape's buffers.
+TEST(Tape, NoReuseAcrossARecordedBranch) {
+  const auto [taped, duals] = both("branching", 2, 2, Branching{});
+  ASSERT_TRUE(taped.hessian_reuses_jacobian());
+  const Eigen::Vector2d w(0.7, -1.3);
+  for (const Eigen::Vector2d& z : {Eigen::Vector2d(0.8, 0.3), Eigen::Vector2d(-0.8, 0.3)}) {
+    auto ws = taped.make_workspace();
+    auto wd = duals.make_workspace();
+    Eigen::Vector2d out;
+    Eigen::VectorXd jac(taped.jacobian_pattern().size()), ht(taped.hessian_pattern().size()),
+        hd(ht.size());
+    taped.jacobian(ws, Eigen::Vector2d(0.8, 0.3).data(), out.data(), jac.data());
+    taped.jacobian(ws, z.data(), out.data(), jac.data());
+    taped.hessian(ws, z.data(), w.data(), ht.data());
+    duals.hessian(wd, z.data(), w.data(), hd.data());
+    for (Eigen::Index e = 0; e < ht.size(); ++e) EXPECT_NEAR(ht[e], hd[e], 1e-13) << z.transpose();
+  }
+}
+
+struct LinearInThird {
+  template <class T>
+  void operator()(const VecIn<T>& z, VecOut<T>& out) const {
+    out[0] = z[0] * z[1] + z[2];
+  }
+};
+
+// An input with a Jacobian column but no Hessian entry: the two plans differ, nothing is shared.
+TEST(Tape, PlansThatDifferShareNothing) {
+  const auto [taped, duals] = both("linear_in_third", 3, 1, LinearInThird{});
+  ASSERT_TRUE(taped.taped());
+  EXPECT_FALSE(taped.hessian_reuses_jacobian());
+  expect_same_derivatives(taped, duals, Eigen::Vector3d(0.5, -2.0, 3.0), Eigen::VectorXd::Ones(1),
+                          0.0);
+}
+
 TEST(Tape, ShuttleModelAgreesWithDuals) {
   const auto [taped, duals] = both("shuttle_arm", 16, 12, ShuttlePoint{dcol::models::ShuttleArm()});
   ASSERT_TRUE(taped.taped());

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cstring>
 #include <memory>
 #include <string>
 #include <type_traits>
@@ -54,6 +55,11 @@ class FunctionImpl {
   const SparsityPattern& hessian_pattern() const { return hessian_pattern_; }
   // Whether derivatives come from a recorded tape (at points where its guards hold).
   virtual bool taped() const { return false; }
+  // Whether a Hessian at the point of the workspace's last Jacobian reuses that Jacobian's work
+  // (then a caller that evaluates many points gains from one workspace per point), and the bytes
+  // one workspace holds.
+  virtual bool hessian_reuses_jacobian() const { return false; }
+  virtual std::size_t workspace_bytes() const { return 0; }
 
  protected:
   FunctionImpl(std::string name, int num_inputs, int num_outputs)
@@ -89,6 +95,8 @@ class VectorFunction {
   const SparsityPattern& jacobian_pattern() const { return impl_->jacobian_pattern(); }
   const SparsityPattern& hessian_pattern() const { return impl_->hessian_pattern(); }
   bool taped() const { return impl_->taped(); }
+  bool hessian_reuses_jacobian() const { return impl_->hessian_reuses_jacobian(); }
+  std::size_t workspace_bytes() const { return impl_->workspace_bytes(); }
 
   Workspace make_workspace() const { return Workspace(impl_->make_workspace()); }
   void eval(Workspace& ws, const double* z, double* out) const { impl_->eval(ws.get(), z, out); }
@@ -183,12 +191,13 @@ class HessianBuffersOf : public HessianBuffers {
   std::vector<Dual2<C>> in, out;
 };
 
-// Rows of `stride` doubles per node; all zero to start with (TapeProgram's conventions).
+// Rows of `stride` doubles per node; all zero to start with (TapeProgram's conventions). The
+// Hessian's tangents have their own rows only when its plan differs from the Jacobian's.
 struct TapeBuffers {
-  TapeBuffers(int nodes, int stride)
+  TapeBuffers(int nodes, int stride, bool separate_hessian_tangents)
       : values(nodes),
         jacobian_tangents(static_cast<long>(nodes) * stride, 0.0),
-        hessian_tangents(static_cast<long>(nodes) * stride, 0.0),
+        hessian_tangents(separate_hessian_tangents ? static_cast<long>(nodes) * stride : 0, 0.0),
         adjoints(nodes, 0.0),
         hessian_half(static_cast<long>(stride) * stride, 0.0) {}
   std::vector<double> values, jacobian_tangents, hessian_tangents, adjoints, hessian_half;
@@ -199,6 +208,9 @@ class AdWorkspace : public FunctionWorkspace {
   std::unique_ptr<JacobianBuffers> jac;
   std::unique_ptr<HessianBuffers> hess;
   std::unique_ptr<TapeBuffers> tape;
+  // The point whose values and tangents the tape's Jacobian buffers hold (when valid).
+  std::vector<double> tangents_at;
+  bool tangents_valid = false;
 };
 
 template <class F>
@@ -218,6 +230,13 @@ class AdFunction final : public FunctionImpl {
   }
 
   bool taped() const override { return tape_ != nullptr; }
+  bool hessian_reuses_jacobian() const override { return tape_ != nullptr && shared_tangents_; }
+  std::size_t workspace_bytes() const override {
+    if (tape_ == nullptr) return 0;
+    const std::size_t rows = static_cast<std::size_t>(tape_->size()) * tape_stride_;
+    return sizeof(double) * (rows * (shared_tangents_ ? 1 : 2) + 2 * tape_->size() +
+                             static_cast<std::size_t>(tape_stride_) * tape_stride_);
+  }
 
   std::unique_ptr<FunctionWorkspace> make_workspace() const override {
     auto ws = std::make_unique<AdWorkspace>();
@@ -233,7 +252,8 @@ class AdFunction final : public FunctionImpl {
       });
     }
     if (tape_ != nullptr) {
-      ws->tape = std::make_unique<TapeBuffers>(tape_->size(), tape_stride_);
+      ws->tape = std::make_unique<TapeBuffers>(tape_->size(), tape_stride_, !shared_tangents_);
+      ws->tangents_at.resize(static_cast<std::size_t>(n));
     }
     return ws;
   }
@@ -426,6 +446,7 @@ class AdFunction final : public FunctionImpl {
       if (static_cast<long>(program->size()) * tape_stride_ > kMaxTapeEntries) return;
       tape_jacobian_ = program->plan(jacobian_directions);
       tape_hessian_ = program->plan(hess_inputs_);
+      shared_tangents_ = jacobian_directions == hess_inputs_;
       tape_direction_.assign(n, -1);
       for (int d = 0; d < static_cast<int>(jacobian_directions.size()); ++d) {
         tape_direction_[jacobian_directions[d]] = d;
@@ -440,10 +461,12 @@ class AdFunction final : public FunctionImpl {
     with_capacity(tape_stride_, [&](auto c) {
       constexpr int W = decltype(c)::value;
       TapeBuffers& b = *ws.tape;
+      ws.tangents_valid = false;
       if (!tape_->template forward<W>(z, b.values.data(), &tape_jacobian_,
                                       b.jacobian_tangents.data())) {
         return;
       }
+      remember_tangents(ws, z);
       tape_->outputs(b.values.data(), out);
       for (int e = 0; e < static_cast<int>(jacobian_pattern_.size()); ++e) {
         const int node = tape_->output_node(jacobian_pattern_[e].row);
@@ -456,19 +479,33 @@ class AdFunction final : public FunctionImpl {
     return ok;
   }
 
-  // Hessian directions are hess_inputs_ in order, which are also the Jacobian's leading ones.
+  // With shared tangents the Jacobian's buffers hold z's values and tangents from now on.
+  void remember_tangents(AdWorkspace& ws, const double* z) const {
+    if (!shared_tangents_) return;
+    std::copy(z, z + num_inputs_, ws.tangents_at.begin());
+    ws.tangents_valid = true;
+  }
+
+  // Hessian directions are hess_inputs_ in order, which are also the Jacobian's leading ones. With
+  // shared tangents, a Hessian at the point of the last Jacobian skips the forward sweep (points
+  // compared bit for bit, so the result is the same either way).
   bool hessian_from_tape(AdWorkspace& ws, const double* z, const double* weights,
                          double* hess) const {
     bool ok = false;
     with_capacity(tape_stride_, [&](auto c) {
       constexpr int W = decltype(c)::value;
       TapeBuffers& b = *ws.tape;
-      if (!tape_->template forward<W>(z, b.values.data(), &tape_hessian_,
-                                      b.hessian_tangents.data())) {
-        return;
+      double* tangents = shared_tangents_ ? b.jacobian_tangents.data() : b.hessian_tangents.data();
+      const bool reuse =
+          ws.tangents_valid &&
+          std::memcmp(z, ws.tangents_at.data(), sizeof(double) * ws.tangents_at.size()) == 0;
+      if (!reuse) {
+        ws.tangents_valid = false;
+        if (!tape_->template forward<W>(z, b.values.data(), &tape_hessian_, tangents)) return;
+        remember_tangents(ws, z);
       }
       double* half = b.hessian_half.data();
-      tape_->template hessian<W>(tape_hessian_, b.values.data(), b.hessian_tangents.data(), weights,
+      tape_->template hessian<W>(tape_hessian_, b.values.data(), tangents, weights,
                                  b.adjoints.data(), half);
       for (int e = 0; e < static_cast<int>(hessian_pattern_.size()); ++e) {
         const int r = tape_direction_[hessian_pattern_[e].row];
@@ -553,6 +590,8 @@ class AdFunction final : public FunctionImpl {
   TapePlan tape_jacobian_, tape_hessian_;
   std::vector<int> tape_direction_;  // per input: its direction in both plans, or -1
   int tape_stride_ = 4;              // doubles per node in the tape's rows
+  // The Hessian's directions are the Jacobian's: one forward sweep serves both at a point.
+  bool shared_tangents_ = false;
 };
 
 }  // namespace detail

@@ -69,18 +69,35 @@ ContinuationResult solve_continuation(const std::vector<ContinuationStage>& stag
   return result;
 }
 
+bool secant_applies(const solution::Solution& older, double older_value,
+                    const solution::Solution& newer, double newer_value, double value) {
+  const nlp::StartPoint& a = older.nlp;
+  const nlp::StartPoint& b = newer.nlp;
+  if (a.x.size() != b.x.size() ||
+      a.constraint_multipliers.size() != b.constraint_multipliers.size() ||
+      a.bound_lower_multipliers.size() != b.bound_lower_multipliers.size() ||
+      a.bound_upper_multipliers.size() != b.bound_upper_multipliers.size() ||
+      older.phases.size() != newer.phases.size()) {
+    return false;
+  }
+  for (std::size_t ph = 0; ph < older.phases.size(); ++ph) {
+    const solution::PhaseTrajectory &p = older.phases[ph], &q = newer.phases[ph];
+    if (p.scheme != q.scheme || p.mesh.nodes().size() != q.mesh.nodes().size() ||
+        p.mesh.nodes() != q.mesh.nodes()) {
+      return false;
+    }
+  }
+  const double step = newer_value - older_value;
+  return step != 0.0 && std::isfinite((value - newer_value) / step);
+}
+
 solution::Solution secant_prediction(const solution::Solution& older, double older_value,
                                      const solution::Solution& newer, double newer_value,
                                      double value) {
+  if (!secant_applies(older, older_value, newer, newer_value, value)) return newer;
   const nlp::StartPoint& a = older.nlp;
   const nlp::StartPoint& b = newer.nlp;
-  const double step = newer_value - older_value;
-  const double theta = (value - newer_value) / step;
-  const bool same_layout = a.x.size() == b.x.size() &&
-                           a.constraint_multipliers.size() == b.constraint_multipliers.size() &&
-                           a.bound_lower_multipliers.size() == b.bound_lower_multipliers.size() &&
-                           a.bound_upper_multipliers.size() == b.bound_upper_multipliers.size();
-  if (!same_layout || step == 0.0 || !std::isfinite(theta)) return newer;
+  const double theta = (value - newer_value) / (newer_value - older_value);
   solution::Solution predicted = newer;
   nlp::StartPoint& p = predicted.nlp;
   p.x += theta * (b.x - a.x);

@@ -129,6 +129,22 @@ TEST(SecantPrediction, KeepsBoundMultipliersNonNegativeAndNeedsOneLayout) {
   EXPECT_EQ(dcol::secant_prediction(older, 0.0, newer, 1.0, NAN).nlp.x, newer.nlp.x);
 }
 
+// Same sizes on another mesh: the entries do not correspond, so nothing is extrapolated.
+TEST(SecantPrediction, NeedsTheSameMeshes) {
+  VectorXd nodes(9);
+  nodes << 0.0, 0.05, 0.2, 0.3, 0.5, 0.6, 0.7, 0.9, 1.0;
+  dcol::SolveOptions uneven;
+  uneven.grid = {Scheme::kHermiteSimpsonSeparated, Mesh(nodes)};
+  const auto one = dcol::solve(energy_over(1.0), hs(8));
+  const auto two = dcol::solve(energy_over(2.0), uneven);
+  ASSERT_TRUE(one.succeeded() && two.succeeded());
+  ASSERT_EQ(one.nlp.x.size(), two.nlp.x.size());
+  EXPECT_FALSE(dcol::secant_applies(one, 1.0, two, 2.0, 3.0));
+  EXPECT_EQ(dcol::secant_prediction(one, 1.0, two, 2.0, 3.0).nlp.x, two.nlp.x);
+  const auto three = dcol::solve(energy_over(3.0), hs(8), one);
+  EXPECT_TRUE(dcol::secant_applies(one, 1.0, three, 3.0, 4.0));
+}
+
 TEST(NeighbourSolverOptions, KeepsOptionsAlreadyGiven) {
   dcol::nlp::SolverOptions base;
   base.ipopt["mu_init"] = 1e-3;

@@ -926,8 +926,9 @@ TEST(ProblemFileRoute, SweepsBuildTheMemberAsked) {
   // Warm members may start at a later stage.
   const ProblemFile later = parse(
       "model: {builtin: brachistochrone}\n"
-      "continuation:\n  - {name: other, model: double_integrator_min_time}\n  - {name: mine}\n"
-      "sweep: {argument: xf, values: [3, 4], from_stage: mine}\n");
+      "continuation:\n  - {name: other, model: double_integrator_min_time}\n  - {name: "
+      "my-own.stage}\n"
+      "sweep: {argument: xf, values: [3, 4], from_stage: my-own.stage}\n");
   EXPECT_EQ(later.sweep->from_stage, 1);
 }
 

@@ -214,23 +214,26 @@ TEST(Tape, HessianReusesTheJacobiansSweepOnlyAtItsPoint) {
   EXPECT_EQ(hess, fresh1);
 }
 
-// Where the tape does not hold (a guard fails) the Jacobian comes from the duals, and the Hessian
-// that follows at that point must not reuse the tape's buffers.
-TEST(Tape, NoReuseAcrossARecordedBranch) {
+// A Jacobian where a guard fails runs the tape's forward sweep part way and then the duals: the
+// workspace no longer holds the earlier point's sweep, and a Hessian back at that point must not
+// reuse it. One of the two points lies on the recorded branch, the other across it; both orders.
+TEST(Tape, NoReuseAfterAJacobianAcrossARecordedBranch) {
   const auto [taped, duals] = both("branching", 2, 2, Branching{});
   ASSERT_TRUE(taped.hessian_reuses_jacobian());
-  const Eigen::Vector2d w(0.7, -1.3);
-  for (const Eigen::Vector2d& z : {Eigen::Vector2d(0.8, 0.3), Eigen::Vector2d(-0.8, 0.3)}) {
+  const Eigen::Vector2d w(0.7, -1.3), a(0.8, 0.3), b(-0.8, 0.3);
+  for (const auto& [first, second] : {std::pair{a, b}, std::pair{b, a}}) {
     auto ws = taped.make_workspace();
     auto wd = duals.make_workspace();
     Eigen::Vector2d out;
     Eigen::VectorXd jac(taped.jacobian_pattern().size()), ht(taped.hessian_pattern().size()),
         hd(ht.size());
-    taped.jacobian(ws, Eigen::Vector2d(0.8, 0.3).data(), out.data(), jac.data());
-    taped.jacobian(ws, z.data(), out.data(), jac.data());
-    taped.hessian(ws, z.data(), w.data(), ht.data());
-    duals.hessian(wd, z.data(), w.data(), hd.data());
-    for (Eigen::Index e = 0; e < ht.size(); ++e) EXPECT_NEAR(ht[e], hd[e], 1e-13) << z.transpose();
+    taped.jacobian(ws, first.data(), out.data(), jac.data());
+    taped.jacobian(ws, second.data(), out.data(), jac.data());
+    taped.hessian(ws, first.data(), w.data(), ht.data());
+    duals.hessian(wd, first.data(), w.data(), hd.data());
+    for (Eigen::Index e = 0; e < ht.size(); ++e) {
+      EXPECT_NEAR(ht[e], hd[e], 1e-13) << first.transpose();
+    }
   }
 }
 

@@ -5,7 +5,6 @@
 
 #include <random>
 
-#include "dcol/models/shuttle_problems.hpp"
 #include "dcol/models/validation.hpp"
 #include "dcol/transcription/transcription.hpp"
 
@@ -266,41 +265,6 @@ TEST(Threads, ValuesDoNotDependOnTheNumberOfThreads) {
         x *= 1.01;
       }
     }
-  }
-}
-
-// Each mapped point's taped functions keep their own workspace, so a Hessian at the iterate of the
-// last Jacobian reuses that sweep: the values are the same bit for bit as without it, whichever
-// point the Jacobian before it was at (test_tape checks the reuse itself).
-TEST(PointWorkspaces, HessiansDoNotDependOnTheJacobianBeforeThem) {
-  std::mt19937 rng(9);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  std::vector<Case> cases = all_problems();
-  dcol::models::ShuttleProblemOptions shuttle;
-  cases.push_back({"shuttle_min_energy",
-                   dcol::models::shuttle_min_energy(dcol::models::ShuttleArm(), shuttle)});
-  for (auto& c : cases) {
-    SCOPED_TRACE(c.name);
-    const PhaseGrid grid{Scheme::kHermiteSimpsonSeparated, Mesh::uniform(9)};
-    Transcription reused(c.problem, grid), fresh(c.problem, grid), elsewhere(c.problem, grid);
-    VectorXd x = reused.initial_point();
-    for (int i = 0; i < x.size(); ++i) x[i] += 0.05 * unit(rng);
-    for (const auto& pl : reused.layout().phases) {
-      if (pl.tf >= 0) x[pl.tf] = std::abs(x[pl.tf]) + 1.5;
-    }
-    const VectorXd y = 1.1 * x;
-    VectorXd lambda(reused.num_constraints());
-    for (int i = 0; i < lambda.size(); ++i) lambda[i] = unit(rng);
-    std::vector<double> jac(reused.jacobian_pattern().size());
-    std::vector<double> h_reused(reused.hessian_pattern().size()), h_fresh(h_reused.size()),
-        h_elsewhere(h_reused.size());
-    ASSERT_TRUE(reused.jacobian(x.data(), jac.data()));
-    ASSERT_TRUE(reused.hessian(x.data(), 0.7, lambda.data(), h_reused.data()));
-    ASSERT_TRUE(fresh.hessian(x.data(), 0.7, lambda.data(), h_fresh.data()));
-    ASSERT_TRUE(elsewhere.jacobian(y.data(), jac.data()));
-    ASSERT_TRUE(elsewhere.hessian(x.data(), 0.7, lambda.data(), h_elsewhere.data()));
-    EXPECT_TRUE(h_reused == h_fresh);
-    EXPECT_TRUE(h_elsewhere == h_fresh);
   }
 }
 

@@ -403,15 +403,7 @@ OutputReport write_outputs(const io::ProblemFile& file, const solution::Solution
       w.field("value", m.value);
       w.field("member", m.member);
       w.field("members", m.members);
-      for (const auto& [key, from] : {std::pair{"warm_start_from", m.warm_start_from},
-                                      std::pair{"secant_from", m.secant_from}}) {
-        w.key(key);
-        if (from > 0) {
-          w.value(from);
-        } else {
-          w.value(std::numeric_limits<double>::quiet_NaN());
-        }
-      }
+      write_warm_start_origin(w, m);
       w.field("iterations", m.iterations);
       w.end_object();
     });
@@ -474,6 +466,18 @@ OutputReport write_outputs(const io::ProblemFile& file, const solution::Solution
   }
   report.files.insert(report.files.begin(), "result.json");
   return report;
+}
+
+void write_warm_start_origin(io::JsonWriter& w, const SweepMember& m) {
+  for (const auto& [key, from] :
+       {std::pair{"warm_start_from", m.warm_start_from}, std::pair{"secant_from", m.secant_from}}) {
+    w.key(key);
+    if (from > 0) {
+      w.value(from);
+    } else {
+      w.value(std::numeric_limits<double>::quiet_NaN());
+    }
+  }
 }
 
 }  // namespace dcol::cli

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "dcol/io/json_writer.hpp"
 #include "dcol/io/problem_file.hpp"
 #include "dcol/solution/solution.hpp"
 #include "plot.hpp"
@@ -23,10 +24,13 @@ struct SweepMember {
   int members = 0;
   std::string argument;
   double value = 0.0;
-  int warm_start_from = 0;  // the member whose first-stage solution started this one; 0: none
+  int warm_start_from = 0;  // the member whose from_stage solution started this one; 0: none
   int secant_from = 0;      // with a secant start, the member before that one; 0: none
   int iterations = 0;       // over the member's stages and refinement rounds
 };
+
+// The "warm_start_from" and "secant_from" fields of a member's sweep section (null for none).
+void write_warm_start_origin(io::JsonWriter& w, const SweepMember& m);
 
 struct OutputRequest {
   std::string folder;

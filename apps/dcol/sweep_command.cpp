@@ -128,6 +128,7 @@ void write_failure(const io::ProblemFile& file, const std::string& folder, const
   w.key("sweep").begin_object();
   w.field("argument", m.argument).field("value", m.value).field("member", m.member);
   w.field("members", m.members).field("iterations", 0);
+  write_warm_start_origin(w, m);
   w.end_object();
   w.key("times").begin_object().field("total_seconds", seconds).end_object();
   w.end_object();
@@ -171,13 +172,15 @@ void run_members(const SolveArgs& args, const io::ProblemFile& file, int first, 
     const int skipped = neighbour ? sweep.from_stage : 0;
     member.stages.erase(member.stages.begin(), member.stages.begin() + skipped);
     if (neighbour) {
-      const bool secant = sweep.warm_start == io::SweepWarmStart::kSecant && before_neighbour;
+      const bool secant =
+          sweep.warm_start == io::SweepWarmStart::kSecant && before_neighbour &&
+          secant_applies(*before_neighbour, before_value, *neighbour, neighbour_value, value);
       start = secant ? secant_prediction(*before_neighbour, before_value, *neighbour,
                                          neighbour_value, value)
                      : *neighbour;
       m.secant_from = secant ? before_member : 0;
-      // The start is the neighbour's exact optimum (or its secant) on the same NLP unless the
-      // first stage refines its grid; then its values and multipliers are mapped.
+      // Close to the member's optimum on the same NLP. Not for a refined first stage: the options
+      // would also apply to its later rounds, whose starts are mapped from coarser meshes.
       io::StageFile& first_stage = member.stages.front();
       if (!first_stage.refinement) {
         first_stage.solve.solver = neighbour_solver_options(first_stage.solve.solver);

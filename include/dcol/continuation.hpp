@@ -59,6 +59,10 @@ ContinuationResult solve_continuation(const std::vector<ContinuationStage>& stag
 solution::Solution secant_prediction(const solution::Solution& older, double older_value,
                                      const solution::Solution& newer, double newer_value,
                                      double value);
+// Whether secant_prediction moves anything: the two solutions share one NLP layout (sizes, phases'
+// meshes and schemes) and the values define a secant.
+bool secant_applies(const solution::Solution& older, double older_value,
+                    const solution::Solution& newer, double newer_value, double value);
 
 // Solver options for a start at a neighbouring member's solution on the same NLP (values and
 // multipliers): a small initial barrier parameter (1e-8) and values kept 1e-5 inside their

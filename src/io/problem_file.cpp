@@ -1909,7 +1909,7 @@ class Parser {
       }
     }
     if (n["from_stage"]) {
-      from_stage_name_ = identifier(n["from_stage"], "'from_stage' of 'sweep'");
+      from_stage_name_ = scalar(n["from_stage"], "'from_stage' of 'sweep'");
       from_stage_node_ = n["from_stage"];
       if (s.warm_start == SweepWarmStart::kNone) {
         fail(n["from_stage"],

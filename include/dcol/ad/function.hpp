@@ -232,10 +232,21 @@ class AdFunction final : public FunctionImpl {
   bool taped() const override { return tape_ != nullptr; }
   bool hessian_reuses_jacobian() const override { return tape_ != nullptr && shared_tangents_; }
   std::size_t workspace_bytes() const override {
-    if (tape_ == nullptr) return 0;
-    const std::size_t rows = static_cast<std::size_t>(tape_->size()) * tape_stride_;
-    return sizeof(double) * (rows * (shared_tangents_ ? 1 : 2) + 2 * tape_->size() +
-                             static_cast<std::size_t>(tape_stride_) * tape_stride_);
+    const std::size_t ends = static_cast<std::size_t>(num_inputs_ + num_outputs_);
+    std::size_t bytes = 0;
+    if (!jac_columns_.empty()) {
+      dispatch(jac_capacity_, [&](auto c) { bytes += ends * sizeof(Dual<decltype(c)::value>); });
+    }
+    if (!hess_inputs_.empty()) {
+      dispatch(hess_capacity_, [&](auto c) { bytes += ends * sizeof(Dual2<decltype(c)::value>); });
+    }
+    if (tape_ != nullptr) {
+      const std::size_t rows = static_cast<std::size_t>(tape_->size()) * tape_stride_;
+      bytes += sizeof(double) * (rows * (shared_tangents_ ? 1 : 2) + 2 * tape_->size() +
+                                 static_cast<std::size_t>(tape_stride_) * tape_stride_ +
+                                 static_cast<std::size_t>(num_inputs_));
+    }
+    return bytes;
   }
 
   std::unique_ptr<FunctionWorkspace> make_workspace() const override {

@@ -98,16 +98,17 @@ solution::Solution secant_prediction(const solution::Solution& older, double old
   const nlp::StartPoint& a = older.nlp;
   const nlp::StartPoint& b = newer.nlp;
   const double theta = (value - newer_value) / (newer_value - older_value);
+  auto ahead = [theta](const VectorXd& from, const VectorXd& to) -> VectorXd {
+    return to + theta * (to - from);
+  };
   solution::Solution predicted = newer;
   nlp::StartPoint& p = predicted.nlp;
-  p.x += theta * (b.x - a.x);
-  p.constraint_multipliers += theta * (b.constraint_multipliers - a.constraint_multipliers);
+  p.x = ahead(a.x, b.x);
+  p.constraint_multipliers = ahead(a.constraint_multipliers, b.constraint_multipliers);
   p.bound_lower_multipliers =
-      (p.bound_lower_multipliers + theta * (b.bound_lower_multipliers - a.bound_lower_multipliers))
-          .cwiseMax(0.0);
+      ahead(a.bound_lower_multipliers, b.bound_lower_multipliers).cwiseMax(0.0);
   p.bound_upper_multipliers =
-      (p.bound_upper_multipliers + theta * (b.bound_upper_multipliers - a.bound_upper_multipliers))
-          .cwiseMax(0.0);
+      ahead(a.bound_upper_multipliers, b.bound_upper_multipliers).cwiseMax(0.0);
   return predicted;
 }
 

@@ -45,31 +45,12 @@ std::string value_text(double v) {
   return format_number(v, 10);
 }
 
+std::string warm_start_text(io::SweepWarmStart w) {
+  return w == io::SweepWarmStart::kNone ? "cold starts"
+                                        : std::string(io::to_string(w)) + " warm starts";
+}
+
 // member_<k>_<value>, k 1-based and zero-padded to the width of the member count.
-const char* warm_start_name(io::SweepWarmStart w) {
-  switch (w) {
-    case io::SweepWarmStart::kNeighbour:
-      return "neighbour";
-    case io::SweepWarmStart::kSecant:
-      return "secant";
-    case io::SweepWarmStart::kNone:
-      break;
-  }
-  return "none";
-}
-
-const char* warm_start_text(io::SweepWarmStart w) {
-  switch (w) {
-    case io::SweepWarmStart::kNeighbour:
-      return "neighbour warm starts";
-    case io::SweepWarmStart::kSecant:
-      return "secant warm starts";
-    case io::SweepWarmStart::kNone:
-      break;
-  }
-  return "cold starts";
-}
-
 std::string member_folder(int member, int members, double value) {
   const int width = static_cast<int>(std::to_string(members).size());
   std::string k = std::to_string(member);
@@ -396,7 +377,7 @@ void write_summary_files(const std::string& folder, const io::ProblemFile& file,
   w.field("hash", file.hash);
   w.field("argument", sweep.argument);
   w.field("stages", sweep.stages);
-  w.field("warm_start", warm_start_name(sweep.warm_start));
+  w.field("warm_start", io::to_string(sweep.warm_start));
   w.field("processes", processes);
   w.key("members").begin_array();
   for (const Row& r : rows) {

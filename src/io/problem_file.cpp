@@ -82,7 +82,8 @@ const std::vector<std::string> kRefinementKeys = {
 const std::vector<std::string> kCriterionNames = {"relative", "defect"};
 const std::vector<std::string> kSeedKeys = {"from"};
 const std::vector<std::string> kSweepKeys = {"argument", "values", "warm_start", "from_stage"};
-const std::vector<std::string> kWarmStartNames = {"neighbour", "secant", "none"};
+const std::vector<SweepWarmStart> kWarmStarts = {SweepWarmStart::kNeighbour,
+                                                 SweepWarmStart::kSecant, SweepWarmStart::kNone};
 constexpr int kMaxRefinementRounds = 1000;
 constexpr int kMaxInsert = 1000;
 constexpr std::size_t kMaxSweepValues = 100000;
@@ -1897,16 +1898,14 @@ class Parser {
     }
     if (n["warm_start"]) {
       const std::string w = scalar(n["warm_start"], "'warm_start' of 'sweep'");
-      if (w == "neighbour") {
-        s.warm_start = SweepWarmStart::kNeighbour;
-      } else if (w == "secant") {
-        s.warm_start = SweepWarmStart::kSecant;
-      } else if (w == "none") {
-        s.warm_start = SweepWarmStart::kNone;
-      } else {
+      std::vector<std::string> names;
+      for (SweepWarmStart k : kWarmStarts) names.push_back(to_string(k));
+      const auto it = std::find(names.begin(), names.end(), w);
+      if (it == names.end()) {
         fail(n["warm_start"], "'warm_start' of 'sweep' must be neighbour, secant or none, got '" +
-                                  w + "'" + suggestion(w, kWarmStartNames));
+                                  w + "'" + suggestion(w, names));
       }
+      s.warm_start = kWarmStarts[static_cast<std::size_t>(it - names.begin())];
     }
     if (n["from_stage"]) {
       from_stage_name_ = scalar(n["from_stage"], "'from_stage' of 'sweep'");

@@ -77,6 +77,18 @@ struct StageFile {
 // How a sweep's members start: cold; from the first-stage solution of the member before; or from
 // the secant through the two members before (continuation.hpp's secant_prediction).
 enum class SweepWarmStart { kNone, kNeighbour, kSecant };
+// The problem file's name of each (`warm_start` of `sweep`).
+inline const char* to_string(SweepWarmStart w) {
+  switch (w) {
+    case SweepWarmStart::kNeighbour:
+      return "neighbour";
+    case SweepWarmStart::kSecant:
+      return "secant";
+    case SweepWarmStart::kNone:
+      break;
+  }
+  return "none";
+}
 
 // `sweep`: a family of routes that differ in one number.
 struct Sweep {

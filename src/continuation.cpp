@@ -113,10 +113,10 @@ solution::Solution secant_prediction(const solution::Solution& older, double old
 }
 
 nlp::SolverOptions neighbour_solver_options(nlp::SolverOptions base) {
-  base.ipopt.emplace("mu_init", 1e-8);
+  base.ipopt.insert_or_assign("mu_init", 1e-8);
   for (const char* name : {"warm_start_bound_push", "warm_start_bound_frac",
                            "warm_start_slack_bound_push", "warm_start_slack_bound_frac"}) {
-    base.ipopt.emplace(name, 1e-5);
+    base.ipopt.insert_or_assign(name, 1e-5);
   }
   return base;
 }

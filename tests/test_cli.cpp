@@ -683,6 +683,19 @@ TEST(CliSweep, ExitCodeOneUnlessEveryMemberSolves) {
   EXPECT_EQ(r.code, 1);
   EXPECT_THAT(r.out, HasSubstr("0 of 2 members solved"));
   EXPECT_THAT(read_text(dir + "/out/summary.csv"), HasSubstr(",maximum iterations reached,"));
+  // Ipopt options for the warm members alone: the first solves, the second may not iterate.
+  write_text(dir + "/warm.yaml",
+             "model: brachistochrone\ngrid: {intervals: 20}\n"
+             "sweep: {argument: xf, values: [1, 2], neighbour_ipopt: {max_iter: 0}}\n");
+  const CliRun warm = run({"solve", dir + "/warm.yaml", "-o", dir + "/warm", "-q", "--no-plots"});
+  EXPECT_EQ(warm.code, 1);
+  EXPECT_THAT(warm.out, HasSubstr("1 of 2 members solved"));
+  write_text(dir + "/typo.yaml",
+             "model: brachistochrone\ngrid: {intervals: 20}\n"
+             "sweep: {argument: xf, values: [1, 2], neighbour_ipopt: {max_itr: 0}}\n");
+  const CliRun typo = run({"solve", dir + "/typo.yaml", "-o", dir + "/typo", "-q", "--no-plots"});
+  EXPECT_EQ(typo.code, 2);
+  EXPECT_THAT(typo.err, HasSubstr("typo.yaml:3:66: Ipopt rejected option 'max_itr'"));
   // --members: a part of the family, without summary files.
   const CliRun part =
       run({"solve", dir + "/p.yaml", "-o", dir + "/part", "-q", "--no-plots", "--members", "2:2"});
@@ -720,9 +733,9 @@ TEST(CliShuttle, Table1FileReachesTheStoredOptima) {
   EXPECT_THAT(r.out, HasSubstr("11 of 11 members solved"));
   EXPECT_THAT(r.err, HasSubstr("member 3/11: q3_initial = 2.202, from the secant through members "
                                "1 and 2 at stage 'wall'"));
-  const double reference[11] = {4.1444802e7, 4.1458385e7, 4.1485415e7, 4.2125032e7,
-                                4.2626769e7, 4.3020718e7, 4.3307675e7, 4.3487670e7,
-                                4.3527694e7, 4.3534885e7, 4.3544546e7};
+  const double reference[11] = {4.1317257e7, 4.1330135e7, 4.1355781e7, 4.1962288e7,
+                                4.2422578e7, 4.2765182e7, 4.2992075e7, 4.3104722e7,
+                                4.3118421e7, 4.3119090e7, 4.3106076e7};
   const YAML::Node summary = YAML::LoadFile(dir + "/summary.json");
   ASSERT_EQ(summary["members"].size(), 11u);
   for (std::size_t k = 0; k < 11; ++k) {

@@ -145,12 +145,18 @@ TEST(SecantPrediction, NeedsTheSameMeshes) {
   EXPECT_TRUE(dcol::secant_applies(one, 1.0, three, 3.0, 4.0));
 }
 
-TEST(NeighbourSolverOptions, KeepsOptionsAlreadyGiven) {
+TEST(NeighbourSolverOptions, ReplaceTheStagesBarrierStartAndKeepTheRest) {
   dcol::nlp::SolverOptions base;
   base.ipopt["mu_init"] = 1e-3;
+  base.ipopt["warm_start_bound_push"] = 1e-2;
+  base.ipopt["max_soc"] = 2;
+  base.tolerance = 1e-10;
   const auto o = dcol::neighbour_solver_options(base);
-  EXPECT_EQ(std::get<double>(o.ipopt.at("mu_init")), 1e-3);
+  EXPECT_EQ(std::get<double>(o.ipopt.at("mu_init")), 1e-8);
   EXPECT_EQ(std::get<double>(o.ipopt.at("warm_start_bound_push")), 1e-5);
+  EXPECT_EQ(std::get<double>(o.ipopt.at("warm_start_slack_bound_frac")), 1e-5);
+  EXPECT_EQ(std::get<int>(o.ipopt.at("max_soc")), 2);
+  EXPECT_EQ(o.tolerance, 1e-10);
 }
 
 TEST(ConstraintCheck, ViolationsBetweenNodesAreVisible) {

@@ -150,6 +150,13 @@ TEST(Nlp, UnknownOptionsAndBadValuesAreInputErrors) {
   o = hs(5);
   o.solver.ipopt["mu_strategy"] = std::string("adaptive");
   EXPECT_TRUE(dcol::solve(dcol::models::brachistochrone(), o).succeeded());
+  // An integer for a real-valued option is that number; a real for an integer option is not.
+  o = hs(5);
+  o.solver.ipopt["resto_penalty_parameter"] = 100;
+  EXPECT_TRUE(dcol::solve(dcol::models::brachistochrone(), o).succeeded());
+  o = hs(5);
+  o.solver.ipopt["max_soc"] = 2.5;
+  EXPECT_THROW(dcol::solve(dcol::models::brachistochrone(), o), dcol::InputError);
 }
 
 TEST(Nlp, CallbackSeesEveryIterationAndCanStop) {

@@ -930,6 +930,22 @@ TEST(ProblemFileRoute, SweepsBuildTheMemberAsked) {
       "my-own.stage}\n"
       "sweep: {argument: xf, values: [3, 4], from_stage: my-own.stage}\n");
   EXPECT_EQ(later.sweep->from_stage, 1);
+  // Ipopt options for warm members only.
+  const ProblemFile tuned = parse(
+      "model: brachistochrone\n"
+      "sweep: {argument: xf, values: [1, 2], neighbour_ipopt: {mu_init: 1e-7, max_soc: 0, "
+      "mu_strategy: adaptive}}\n");
+  ASSERT_EQ(tuned.sweep->neighbour_ipopt.size(), 3u);
+  EXPECT_EQ(std::get<double>(tuned.sweep->neighbour_ipopt.at("mu_init")), 1e-7);
+  EXPECT_EQ(std::get<int>(tuned.sweep->neighbour_ipopt.at("max_soc")), 0);
+  EXPECT_EQ(std::get<std::string>(tuned.sweep->neighbour_ipopt.at("mu_strategy")), "adaptive");
+  EXPECT_TRUE(tuned.solve.solver.ipopt.empty());
+  EXPECT_THAT(first_line(error_of("model: brachistochrone\nsweep: {argument: xf, values: [1], "
+                                  "warm_start: none, neighbour_ipopt: {mu_init: 1e-7}}\n")),
+              HasSubstr("test.yaml:2:71: 'neighbour_ipopt' of 'sweep' needs warm starts"));
+  EXPECT_THAT(first_line(error_of("model: brachistochrone\nsweep: {argument: xf, values: [1], "
+                                  "neighbour_ipopt: {mu_init: [1]}}\n")),
+              HasSubstr("expected a number or a text for Ipopt option 'mu_init', got a list"));
 }
 
 TEST(ProblemFileRoute, FromStageErrorsArePositioned) {
@@ -1009,6 +1025,10 @@ TEST(ProblemFileRoute, TheShuttleFilesParse) {
   EXPECT_EQ(table.stages[0].arguments.number("wall"), 0.0);
   EXPECT_EQ(table.stages[1].arguments.number("q3_initial"), 2.205);
   EXPECT_EQ(table.stages[1].arguments.number("wall"), 1.0);
+  // The cold route's starts: restoration from the linear guess, a larger barrier at the wall.
+  EXPECT_EQ(std::get<std::string>(table.stages[0].solve.solver.ipopt.at("start_with_resto")),
+            "yes");
+  EXPECT_EQ(std::get<double>(table.stages[1].solve.solver.ipopt.at("mu_init")), 1e-3);
   const ProblemFile direct = dcol::io::load_problem_file(dir + "table1_direct.yaml");
   ASSERT_TRUE(direct.sweep);
   EXPECT_EQ(direct.sweep->values, table.sweep->values);

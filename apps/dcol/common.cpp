@@ -52,15 +52,20 @@ void apply_overrides(const Overrides& o, io::ProblemFile& file) {
   };
   apply(file.solve);
   for (io::StageFile& stage : file.stages) apply(stage.solve);
-  for (const auto& entry : o.ipopt) file.key_locations.erase("solver.ipopt." + entry.first);
+  for (const auto& [name, value] : o.ipopt) {
+    if (file.sweep) file.sweep->neighbour_ipopt[name] = ipopt_value(value);
+    file.key_locations.erase("solver.ipopt." + name);
+    file.key_locations.erase("sweep.neighbour_ipopt." + name);
+  }
 }
 
 std::string locate_solver_error(const io::ProblemFile& file, const std::string& message) {
   for (const auto& [key, where] : file.key_locations) {
-    const std::string prefix = "solver.ipopt.";
-    if (key.rfind(prefix, 0) != 0) continue;
-    if (message.find("option '" + key.substr(prefix.size()) + "'") != std::string::npos) {
-      return where.str() + ": " + message;
+    for (const std::string prefix : {"solver.ipopt.", "sweep.neighbour_ipopt."}) {
+      if (key.rfind(prefix, 0) != 0) continue;
+      if (message.find("option '" + key.substr(prefix.size()) + "'") != std::string::npos) {
+        return where.str() + ": " + message;
+      }
     }
   }
   if (message.find("Ipopt rejected option") != std::string::npos) {

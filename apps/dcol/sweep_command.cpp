@@ -166,6 +166,9 @@ void run_members(const SolveArgs& args, const io::ProblemFile& file, int first, 
       if (!first_stage.refinement) {
         first_stage.solve.solver = neighbour_solver_options(first_stage.solve.solver);
       }
+      for (const auto& [name, option] : sweep.neighbour_ipopt) {
+        first_stage.solve.solver.ipopt[name] = option;
+      }
     }
     if (progress_stream != nullptr) {
       *progress_stream << "member " << k << "/" << members << ": " << sweep.argument << " = "

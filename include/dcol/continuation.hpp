@@ -68,7 +68,8 @@ bool secant_applies(const solution::Solution& older, double older_value,
 // multipliers): a small initial barrier parameter (1e-8) and values kept 1e-5 inside their
 // bounds. The default warm start (barrier 1e-6, values 1e-9 inside) suits starts mapped from
 // another mesh; from a neighbour's exact optimum it spends its first iterations on steps cut
-// short at bounds. Options already in base.ipopt are kept.
+// short at bounds. These replace base's own values of the same options: those describe how the
+// stage starts on its route (often a larger barrier, far from the optimum), not at a neighbour.
 nlp::SolverOptions neighbour_solver_options(nlp::SolverOptions base = {});
 
 }  // namespace dcol

@@ -81,7 +81,8 @@ const std::vector<std::string> kRefinementKeys = {
     "trapezoidal_first"};
 const std::vector<std::string> kCriterionNames = {"relative", "defect"};
 const std::vector<std::string> kSeedKeys = {"from"};
-const std::vector<std::string> kSweepKeys = {"argument", "values", "warm_start", "from_stage"};
+const std::vector<std::string> kSweepKeys = {"argument", "values", "warm_start", "from_stage",
+                                             "neighbour_ipopt"};
 const std::vector<SweepWarmStart> kWarmStarts = {SweepWarmStart::kNeighbour,
                                                  SweepWarmStart::kSecant, SweepWarmStart::kNone};
 constexpr int kMaxRefinementRounds = 1000;
@@ -1545,15 +1546,19 @@ class Parser {
       o.exact_hessian = h == "exact";
     }
     if (n["user_scaling"]) o.user_scaling = boolean(n["user_scaling"], "'user_scaling' of " + what);
-    if (n["ipopt"]) {
-      for (const auto& [name, value] : named_entries(n["ipopt"], "'ipopt' of " + what)) {
-        if (!value.IsScalar()) {
-          fail(value, "expected a number or a text for Ipopt option '" + name + "', got " +
-                          kind_of(value));
-        }
-        o.ipopt[name] = ipopt_value(value.Scalar());
-        file_.key_locations["solver.ipopt." + name] = location(value);
+    if (n["ipopt"]) ipopt_options(n["ipopt"], "'ipopt' of " + what, "solver.ipopt.", o.ipopt);
+  }
+
+  // A map of Ipopt options, each value a number or a text; `key_prefix` + name locates each.
+  void ipopt_options(const YAML::Node& n, const std::string& what, const std::string& key_prefix,
+                     std::map<std::string, std::variant<int, double, std::string>>& out) {
+    for (const auto& [name, value] : named_entries(n, what)) {
+      if (!value.IsScalar()) {
+        fail(value,
+             "expected a number or a text for Ipopt option '" + name + "', got " + kind_of(value));
       }
+      out[name] = ipopt_value(value.Scalar());
+      file_.key_locations[key_prefix + name] = location(value);
     }
   }
 
@@ -1915,6 +1920,15 @@ class Parser {
              "'from_stage' of 'sweep' needs warm starts ('warm_start' neighbour or "
              "secant): cold members run every stage");
       }
+    }
+    if (n["neighbour_ipopt"]) {
+      if (s.warm_start == SweepWarmStart::kNone) {
+        fail(n["neighbour_ipopt"],
+             "'neighbour_ipopt' of 'sweep' needs warm starts ('warm_start' neighbour or "
+             "secant): cold members start as the file says");
+      }
+      ipopt_options(n["neighbour_ipopt"], "'neighbour_ipopt' of 'sweep'", "sweep.neighbour_ipopt.",
+                    s.neighbour_ipopt);
     }
     file_.sweep = std::move(s);
   }

@@ -260,8 +260,10 @@ SolveStatus map_status(Ipopt::ApplicationReturnStatus status) {
 class OptionSetter {
  public:
   explicit OptionSetter(Ipopt::OptionsList& list) : list_(list) {}
+  // An integer may also be meant for a real-valued option ("resto_penalty_parameter: 100").
   void operator()(const std::string& name, int value) const {
-    check(list_.SetIntegerValue(name, value), name, std::to_string(value));
+    check(list_.SetIntegerValue(name, value) || list_.SetNumericValue(name, value), name,
+          std::to_string(value));
   }
   void operator()(const std::string& name, double value) const {
     check(list_.SetNumericValue(name, value), name, std::to_string(value));

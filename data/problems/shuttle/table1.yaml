@@ -18,7 +18,14 @@ continuation:
     model:
       builtin: shuttle_min_energy
       parameters: {final_time: 100, wall: 0}
+    # The linear guess is far from feasible (its rates are zero while its angles move): start
+    # with Ipopt's feasibility restoration instead of spending iterations on rejected steps.
+    solver: {ipopt: {start_with_resto: yes}}
   - name: wall
+    # From the free-space optimum the wall is violated; a larger initial barrier than the warm
+    # default (1e-6) lets the first steps move away from the bounds. Warm members start this
+    # stage at a neighbour with the sweep's neighbour options instead.
+    solver: {ipopt: {mu_init: 1e-3}}
 sweep:
   argument: q3_initial
   values: [2.205, 2.204, 2.202, 2.150, 2.100, 2.050, 2.000, 1.950, 1.930, 1.925, 1.900]

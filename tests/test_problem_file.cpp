@@ -1029,6 +1029,9 @@ TEST(ProblemFileRoute, TheShuttleFilesParse) {
   EXPECT_EQ(std::get<std::string>(table.stages[0].solve.solver.ipopt.at("start_with_resto")),
             "yes");
   EXPECT_EQ(std::get<double>(table.stages[1].solve.solver.ipopt.at("mu_init")), 1e-3);
+  for (const auto& stage : table.stages) {
+    EXPECT_EQ(std::get<int>(stage.solve.solver.ipopt.at("mumps_scaling")), 0);
+  }
   const ProblemFile direct = dcol::io::load_problem_file(dir + "table1_direct.yaml");
   ASSERT_TRUE(direct.sweep);
   EXPECT_EQ(direct.sweep->values, table.sweep->values);

@@ -449,6 +449,7 @@ OutputReport write_outputs(const io::ProblemFile& file, const solution::Solution
   }
   const double total =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - request.started).count();
+  report.total_seconds = total;
   result.add_section("times", [&](io::JsonWriter& w) {
     w.begin_object();
     w.field("parse_seconds", request.parse_seconds);

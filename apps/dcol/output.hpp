@@ -52,6 +52,7 @@ struct OutputReport {
   std::string folder;
   std::vector<std::string> files;  // names inside the folder
   std::vector<std::string> notes;  // for stderr: trimmed samples, missing gnuplot, ...
+  double total_seconds = 0.0;      // result.json's times.total_seconds
 };
 
 // Throws InputError when the folder cannot be made or a file cannot be written.

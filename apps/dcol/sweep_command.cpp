@@ -119,7 +119,7 @@ void write_failure(const io::ProblemFile& file, const std::string& folder, const
 // The members first..last in this process, each from its neighbours' solutions of the sweep's
 // from_stage (the first stage by default).
 void run_members(const SolveArgs& args, const io::ProblemFile& file, int first, int last,
-                 const std::string& folder, std::ostream& err) {
+                 const std::string& folder, std::ostream& err, std::vector<Row>& rows) {
   const io::Sweep& sweep = *file.sweep;
   const int members = static_cast<int>(sweep.values.size());
   std::ostream* progress_stream = args.verbosity.quiet ? nullptr : &err;
@@ -191,11 +191,23 @@ void run_members(const SolveArgs& args, const io::ProblemFile& file, int first, 
     request.member = m;
     request.plot_queue = &plots;
     const RouteRun run = solve_and_write(member, start ? &*start : nullptr, progress, request);
+    // The row holds what the member's result.json says (read_row reads it back from another
+    // process's members).
+    Row& row = rows[static_cast<std::size_t>(k - first)];
     if (!run.written) {
+      row.seconds = seconds_since(t0);
       write_failure(member, request.folder, m,
                     run.route.evaluation_error +
                         (run.diagnosis.empty() ? std::string() : " (" + run.diagnosis + ")"),
-                    seconds_since(t0));
+                    row.seconds);
+      row.status = "evaluation error";
+    } else {
+      const solution::Solution& s = run.route.final_solution();
+      row.status = nlp::to_string(s.status);
+      row.succeeded = s.succeeded();
+      row.objective = s.objective;
+      row.iterations = run.route.result.total_iterations();
+      row.seconds = run.report.total_seconds;
     }
     const auto& stages = run.route.result.stages;
     const std::size_t handed_on = static_cast<std::size_t>(sweep.from_stage - skipped);
@@ -458,11 +470,11 @@ int sweep_command(const SolveArgs& args, const io::ProblemFile& file, std::ostre
   if (jobs > 1) {
     code = run_chunks(args, first, last, jobs, folder, err);
   } else {
-    run_members(args, file, first, last, folder, err);
+    run_members(args, file, first, last, folder, err, rows);
   }
   int solved = 0;
   for (Row& r : rows) {
-    read_row((fs::path(folder) / r.folder / "result.json").string(), r);
+    if (jobs > 1) read_row((fs::path(folder) / r.folder / "result.json").string(), r);
     if (r.succeeded) ++solved;
   }
   if (code == kSolved && solved < static_cast<int>(rows.size())) code = kNotSolved;

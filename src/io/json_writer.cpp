@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "../internal/general_format.hpp"
 #include "dcol/core/error.hpp"
 
 namespace dcol::io {
@@ -101,9 +102,7 @@ JsonWriter& JsonWriter::value(double v) {
   if (!std::isfinite(v)) {
     out_ << "null";
   } else {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    out_ << buf;
+    internal::write_general(out_, v, 17);
   }
   return *this;
 }
@@ -130,12 +129,10 @@ JsonWriter& JsonWriter::value(const std::string& v) {
 JsonWriter& JsonWriter::value(const VectorXd& v) {
   separate();
   out_ << '[';
-  char buf[32];
   for (Index i = 0; i < v.size(); ++i) {
     if (i) out_ << ", ";
     if (std::isfinite(v[i])) {
-      std::snprintf(buf, sizeof buf, "%.17g", v[i]);
-      out_ << buf;
+      internal::write_general(out_, v[i], 17);
     } else {
       out_ << "null";
     }

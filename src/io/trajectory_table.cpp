@@ -5,6 +5,7 @@
 #include <memory>
 #include <set>
 
+#include "../internal/general_format.hpp"
 #include "dcol/core/error.hpp"
 #include "dcol/solution/trajectory.hpp"
 
@@ -51,7 +52,6 @@ void TrajectoryTable::write_csv(std::ostream& out) const {
     for (const std::string& c : group_columns.back()) out << ',' << c;
   }
   out << '\n';
-  char buf[40];
   std::vector<double> values;
   for (std::size_t ph = 0; ph < solution_.phases.size(); ++ph) {
     const solution::PhaseTrajectory& phase = solution_.phases[ph];
@@ -67,16 +67,15 @@ void TrajectoryTable::write_csv(std::ostream& out) const {
       }
     }
     for (Index k = 0; k < times.size(); ++k) {
-      std::snprintf(buf, sizeof buf, "%.12g", times[k]);
-      out << phase.name << ',' << buf;
+      out << phase.name << ',';
+      internal::write_general(out, times[k], 12);
       for (std::size_t g = 0; g < groups_.size(); ++g) {
         values.assign(groups_[g].columns[ph].size(), 0.0);
         if (!values.empty()) groups_[g].sample(static_cast<int>(ph), times[k], values.data());
         for (int slot : slots[g]) {
           out << ',';
           if (slot < 0) continue;
-          std::snprintf(buf, sizeof buf, "%.12g", values[slot]);
-          out << buf;
+          internal::write_general(out, values[slot], 12);
         }
       }
       out << '\n';

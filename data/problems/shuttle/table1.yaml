@@ -3,7 +3,7 @@
 # The first member by continuation from the linear guess: minimum energy without the wall, then
 # with it. Every later member starts at the wall stage: the second from the first's solution, the
 # others from the secant through the two members before (values and multipliers extrapolated in
-# q3(0)). This reaches optima 22 to 24 % lower than the direct route (table1_direct.yaml: the wall
+# q3(0)). This reaches optima 22 to 25 % lower than the direct route (table1_direct.yaml: the wall
 # on from the linear guess), in fewer iterations.
 #   dcol solve data/problems/shuttle/table1.yaml
 # writes results/shuttle_table1/member_K_VALUE/ and summary.csv, summary.json.

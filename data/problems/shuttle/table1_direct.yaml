@@ -2,7 +2,7 @@
 # angles q3(0), the bay-wall constraint on, separated Hermite-Simpson on 23 intervals (24 grid
 # points). The first member starts from the linear guess with the wall on, the second from the
 # first's solution, every later one from the secant through the two before it (values and
-# multipliers extrapolated in q3(0)). It ends on a branch of optima 28 to 32 % above table1.yaml's.
+# multipliers extrapolated in q3(0)). It ends on a branch of optima 28 to 33 % above table1.yaml's.
 #   dcol solve data/problems/shuttle/table1_direct.yaml
 # writes results/shuttle_table1_direct/member_K_VALUE/ and summary.csv, summary.json.
 name: shuttle_table1_direct

@@ -618,6 +618,16 @@ TEST(CliSweep, MembersInTwoProcessesAndTheSummary) {
   EXPECT_LT(std::stoi(warm[4][4]), std::stoi(rows[4][4]) + 1);
   EXPECT_LT(std::stoi(warm[3][4]), std::stoi(rows[3][4]));
   EXPECT_EQ(YAML::LoadFile(dir + "/one/summary.json")["warm_start"].as<std::string>(), "neighbour");
+  // The rows of members solved in this process say what their result files say.
+  for (const YAML::Node& row : YAML::LoadFile(dir + "/one/summary.json")["members"]) {
+    const YAML::Node result =
+        YAML::LoadFile(dir + "/one/" + row["folder"].as<std::string>() + "/result.json");
+    EXPECT_EQ(row["status"].as<std::string>(), result["status"].as<std::string>());
+    EXPECT_EQ(row["succeeded"].as<bool>(), result["succeeded"].as<bool>());
+    EXPECT_EQ(row["objective"].as<double>(), result["objective"].as<double>());
+    EXPECT_EQ(row["iterations"].as<int>(), result["sweep"]["iterations"].as<int>());
+    EXPECT_EQ(row["wall_seconds"].as<double>(), result["times"]["total_seconds"].as<double>());
+  }
   // Secant starts: from the third member on, the line through the two members before.
   write_text(dir + "/secant.yaml",
              "model: brachistochrone\ngrid: {intervals: 30}\n"
@@ -683,19 +693,34 @@ TEST(CliSweep, ExitCodeOneUnlessEveryMemberSolves) {
   EXPECT_EQ(r.code, 1);
   EXPECT_THAT(r.out, HasSubstr("0 of 2 members solved"));
   EXPECT_THAT(read_text(dir + "/out/summary.csv"), HasSubstr(",maximum iterations reached,"));
-  // Ipopt options for the warm members alone: the first solves, the second may not iterate.
+  // Ipopt options for the warm members alone: the first solves, the second is allowed no
+  // iterations.
   write_text(dir + "/warm.yaml",
              "model: brachistochrone\ngrid: {intervals: 20}\n"
              "sweep: {argument: xf, values: [1, 2], neighbour_ipopt: {max_iter: 0}}\n");
   const CliRun warm = run({"solve", dir + "/warm.yaml", "-o", dir + "/warm", "-q", "--no-plots"});
   EXPECT_EQ(warm.code, 1);
   EXPECT_THAT(warm.out, HasSubstr("1 of 2 members solved"));
+  // --ipopt is set after the neighbour options and neighbour_ipopt.
+  const CliRun cli = run({"solve", dir + "/warm.yaml", "-o", dir + "/cli", "-q", "--no-plots",
+                          "--ipopt", "mu_init=1e-4", "--ipopt", "max_iter=50"});
+  EXPECT_EQ(cli.code, 0) << cli.out;
+  const YAML::Node ipopt = YAML::LoadFile(dir + "/cli/member_2_2/result.json")["solver"]["ipopt"];
+  EXPECT_EQ(ipopt["mu_init"].as<double>(), 1e-4);
+  EXPECT_EQ(ipopt["max_iter"].as<int>(), 50);
   write_text(dir + "/typo.yaml",
              "model: brachistochrone\ngrid: {intervals: 20}\n"
              "sweep: {argument: xf, values: [1, 2], neighbour_ipopt: {max_itr: 0}}\n");
   const CliRun typo = run({"solve", dir + "/typo.yaml", "-o", dir + "/typo", "-q", "--no-plots"});
   EXPECT_EQ(typo.code, 2);
   EXPECT_THAT(typo.err, HasSubstr("typo.yaml:3:66: Ipopt rejected option 'max_itr'"));
+  // A value the warm members reject is reported at neighbour_ipopt, not at the stage's option.
+  write_text(dir + "/both.yaml",
+             "model: brachistochrone\ngrid: {intervals: 20}\nsolver: {ipopt: {mu_init: 0.1}}\n"
+             "sweep: {argument: xf, values: [1, 2], neighbour_ipopt: {mu_init: -1}}\n");
+  const CliRun both = run({"solve", dir + "/both.yaml", "-o", dir + "/both", "-q", "--no-plots"});
+  EXPECT_EQ(both.code, 2);
+  EXPECT_THAT(both.err, HasSubstr("both.yaml:4:66: Ipopt rejected option 'mu_init'"));
   // --members: a part of the family, without summary files.
   const CliRun part =
       run({"solve", dir + "/p.yaml", "-o", dir + "/part", "-q", "--no-plots", "--members", "2:2"});
@@ -747,6 +772,11 @@ TEST(CliShuttle, Table1FileReachesTheStoredOptima) {
                                              "/result.json")["continuation"]["stages"];
     ASSERT_EQ(stages.size(), k == 0 ? 2u : 1u) << "member " << k + 1;
     EXPECT_EQ(stages[stages.size() - 1]["name"].as<std::string>(), "wall");
+    // The wall stage's barrier start is the file's for the first member, the neighbour
+    // options' for the others.
+    const YAML::Node ipopt = YAML::LoadFile(dir + "/" + m["folder"].as<std::string>() +
+                                            "/result.json")["solver"]["ipopt"];
+    EXPECT_EQ(ipopt["mu_init"].as<double>(), k == 0 ? 1e-3 : 1e-8) << "member " << k + 1;
   }
 }
 

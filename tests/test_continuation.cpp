@@ -145,7 +145,7 @@ TEST(SecantPrediction, NeedsTheSameMeshes) {
   EXPECT_TRUE(dcol::secant_applies(one, 1.0, three, 3.0, 4.0));
 }
 
-TEST(NeighbourSolverOptions, ReplaceTheStagesBarrierStartAndKeepTheRest) {
+TEST(NeighbourSolverOptions, ReplacesTheStagesBarrierStartAndKeepsTheRest) {
   dcol::nlp::SolverOptions base;
   base.ipopt["mu_init"] = 1e-3;
   base.ipopt["warm_start_bound_push"] = 1e-2;

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -1111,6 +1112,27 @@ TEST(ProblemFile, HashIsFnv1a64) {
   EXPECT_EQ(dcol::io::fnv1a64_hex("a"), "af63dc4c8601ec8c");
   EXPECT_EQ(dcol::io::fnv1a64_hex("foobar"), "85944171f73967e8");
   EXPECT_EQ(parse("model: bryson_denham\n").hash, dcol::io::fnv1a64_hex("model: bryson_denham\n"));
+}
+
+// Numbers are written as printf's %.17g writes them.
+TEST(JsonWriter, NumbersAreWrittenAsPrintfWritesThem) {
+  const double values[] = {0.1, 1e21, 1e-5, 5e-324, -0.0, 123456789012.5, 2.0 / 3.0, -1e300, 42};
+  std::ostringstream out;
+  dcol::io::JsonWriter w(out);
+  w.begin_array();
+  for (double v : values) w.value(v);
+  w.end_array();
+  std::string text;
+  for (char c : out.str()) {
+    if (c != ' ' && c != '\n' && c != '[' && c != ']') text += c;
+  }
+  std::string expected;
+  for (double v : values) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    expected += std::string(expected.empty() ? "" : ",") + buf;
+  }
+  EXPECT_EQ(text, expected);
 }
 
 TEST(ResultFile, SectionsJoinTheSolutionAndReadBack) {

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <optional>
+#include <string_view>
 
 #include "commands.hpp"
 #include "dcol/core/error.hpp"
@@ -61,7 +62,7 @@ void apply_overrides(const Overrides& o, io::ProblemFile& file) {
 
 std::string locate_solver_error(const io::ProblemFile& file, const std::string& message) {
   for (const auto& [key, where] : file.key_locations) {
-    for (const std::string prefix : {"solver.ipopt.", "sweep.neighbour_ipopt."}) {
+    for (const std::string_view prefix : {"solver.ipopt.", "sweep.neighbour_ipopt."}) {
       if (key.rfind(prefix, 0) != 0) continue;
       if (message.find("option '" + key.substr(prefix.size()) + "'") != std::string::npos) {
         return where.str() + ": " + message;

@@ -1,7 +1,8 @@
 // dcol solve of a file with `sweep`: every member's route, in this process or in chunks of
 // contiguous members in child processes (the dcol executable on the same file with --members),
 // each member's result folder under the output folder, and the summary table (stdout,
-// summary.csv, summary.json) read back from the members' result.json files.
+// summary.csv, summary.json) from the runs in this process, or read back from the members'
+// result.json files for members of child processes.
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -166,8 +167,15 @@ void run_members(const SolveArgs& args, const io::ProblemFile& file, int first, 
       if (!first_stage.refinement) {
         first_stage.solve.solver = neighbour_solver_options(first_stage.solve.solver);
       }
+      // The user's options apply even to a refined stage (then to every round), and an error
+      // in one of them is reported at its line in neighbour_ipopt.
       for (const auto& [name, option] : sweep.neighbour_ipopt) {
         first_stage.solve.solver.ipopt[name] = option;
+        member.key_locations.erase("solver.ipopt." + name);
+      }
+    } else {
+      for (const auto& entry : sweep.neighbour_ipopt) {
+        member.key_locations.erase("sweep.neighbour_ipopt." + entry.first);
       }
     }
     if (progress_stream != nullptr) {
@@ -205,7 +213,9 @@ void run_members(const SolveArgs& args, const io::ProblemFile& file, int first, 
       const solution::Solution& s = run.route.final_solution();
       row.status = nlp::to_string(s.status);
       row.succeeded = s.succeeded();
-      row.objective = s.objective;
+      // As JSON holds it: a non-finite objective is written as null and read back as NaN.
+      row.objective =
+          std::isfinite(s.objective) ? s.objective : std::numeric_limits<double>::quiet_NaN();
       row.iterations = run.route.result.total_iterations();
       row.seconds = run.report.total_seconds;
     }
@@ -225,12 +235,10 @@ void run_members(const SolveArgs& args, const io::ProblemFile& file, int first, 
       if (!run.written) {
         *progress_stream << "evaluation error: " << run.route.evaluation_error << "\n";
       } else {
-        const solution::Solution& s = run.route.final_solution();
-        *progress_stream << (run.route.succeeded() ? "solved" : "NOT solved") << " ("
-                         << nlp::to_string(s.status) << "), objective "
-                         << format_number(s.objective, 10) << ", "
-                         << run.route.result.total_iterations() << " iterations, "
-                         << format_number(seconds_since(t0), 3) << " s\n";
+        *progress_stream << (run.route.succeeded() ? "solved" : "NOT solved") << " (" << row.status
+                         << "), objective " << format_number(row.objective, 10) << ", "
+                         << row.iterations << " iterations, " << format_number(row.seconds, 3)
+                         << " s\n";
       }
     }
     print_notes(run.report.notes);

@@ -7,6 +7,7 @@
 
 namespace dcol::internal {
 
+// digits <= 17 (every double's shortest exact text fits the buffer).
 inline void write_general(std::ostream& out, double v, int digits) {
   char buf[40];
   const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, digits);

@@ -1,7 +1,6 @@
 #include "dcol/io/trajectory_table.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <memory>
 #include <set>
 

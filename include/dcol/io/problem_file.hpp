@@ -99,8 +99,9 @@ struct Sweep {
   // A warm-started member skips the stages before this one (`from_stage`, the first by default)
   // and starts it from the earlier members' solutions of the same stage.
   int from_stage = 0;
-  // Ipopt options for a warm-started member's first stage, over the stage's own options and
-  // dcol::neighbour_solver_options (`neighbour_ipopt`).
+  // Ipopt options for the first stage a warm-started member runs, over the stage's own options
+  // and dcol::neighbour_solver_options, in every round when that stage is refined
+  // (`neighbour_ipopt`).
   std::map<std::string, std::variant<int, double, std::string>> neighbour_ipopt;
   std::vector<std::string> stages;  // the names of the stages that take the argument
 };

@@ -714,6 +714,9 @@ TEST(CliSweep, ExitCodeOneUnlessEveryMemberSolves) {
   const CliRun typo = run({"solve", dir + "/typo.yaml", "-o", dir + "/typo", "-q", "--no-plots"});
   EXPECT_EQ(typo.code, 2);
   EXPECT_THAT(typo.err, HasSubstr("typo.yaml:3:66: Ipopt rejected option 'max_itr'"));
+  EXPECT_FALSE(fs::exists(dir + "/typo/member_1_1/result.json"));  // found before any solve
+  EXPECT_THAT(run({"check", dir + "/typo.yaml"}).err,
+              HasSubstr("typo.yaml:3:66: Ipopt rejected option 'max_itr'"));
   // A value the warm members reject is reported at neighbour_ipopt, not at the stage's option.
   write_text(dir + "/both.yaml",
              "model: brachistochrone\ngrid: {intervals: 20}\nsolver: {ipopt: {mu_init: 0.1}}\n"
@@ -721,6 +724,14 @@ TEST(CliSweep, ExitCodeOneUnlessEveryMemberSolves) {
   const CliRun both = run({"solve", dir + "/both.yaml", "-o", dir + "/both", "-q", "--no-plots"});
   EXPECT_EQ(both.code, 2);
   EXPECT_THAT(both.err, HasSubstr("both.yaml:4:66: Ipopt rejected option 'mu_init'"));
+  // A later stage's misspelt option, before the first stage runs.
+  write_text(dir + "/late.yaml",
+             "model: brachistochrone\ngrid: {intervals: 20}\ncontinuation:\n  - name: a\n"
+             "  - name: b\n    solver: {ipopt: {mu_stratgy: adaptive}}\n");
+  const CliRun late = run({"solve", dir + "/late.yaml", "-o", dir + "/late", "--no-plots"});
+  EXPECT_EQ(late.code, 2);
+  EXPECT_THAT(late.err, HasSubstr("late.yaml:6:34: Ipopt rejected option 'mu_stratgy'"));
+  EXPECT_THAT(late.err, Not(HasSubstr("stage 1/2")));
   // --members: a part of the family, without summary files.
   const CliRun part =
       run({"solve", dir + "/p.yaml", "-o", dir + "/part", "-q", "--no-plots", "--members", "2:2"});

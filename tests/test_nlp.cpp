@@ -157,6 +157,12 @@ TEST(Nlp, UnknownOptionsAndBadValuesAreInputErrors) {
   o = hs(5);
   o.solver.ipopt["max_soc"] = 2.5;
   EXPECT_THROW(dcol::solve(dcol::models::brachistochrone(), o), dcol::InputError);
+  // The same verdicts without a solve, cold and warm.
+  EXPECT_THROW(dcol::nlp::IpoptSolver(o.solver).check_options(), dcol::InputError);
+  EXPECT_THROW(dcol::nlp::IpoptSolver(o.solver).check_options(true), dcol::InputError);
+  o.solver.ipopt["max_soc"] = 2;
+  EXPECT_NO_THROW(dcol::nlp::IpoptSolver(o.solver).check_options());
+  EXPECT_NO_THROW(dcol::nlp::IpoptSolver(o.solver).check_options(true));
 }
 
 TEST(Nlp, CallbackSeesEveryIterationAndCanStop) {

@@ -110,6 +110,7 @@ bool check_stage(const io::ProblemFile& file, const io::StageFile& stage,
 int check_command(const CheckArgs& args, std::ostream& out, std::ostream& err) {
   io::ProblemFile file = io::load_problem_file(args.file);
   apply_overrides(args.overrides, file);
+  check_solver_options(file);
   if (!args.verbosity.quiet) {
     out << args.file << ": valid problem file '" << file.name << "' ("
         << (file.builtin.empty() ? "expressions" : "built-in model " + file.builtin) << ")";

@@ -109,6 +109,10 @@ std::string format_number(double v, int digits = 10);
 // An InputError's message from a solve, with the file position of the Ipopt option it concerns
 // when the message names one from the file.
 std::string locate_solver_error(const io::ProblemFile& file, const std::string& message);
+// Ipopt's verdict on every stage's options and, for a sweep with warm starts, on its warm
+// members' (neighbour_ipopt), before anything is solved: a misspelt option in a late stage is an
+// error at once, not after the stages before it. Throws the located InputError.
+void check_solver_options(const io::ProblemFile& file);
 // The path of the dcol executable for child processes: set_executable_path(), else
 // $DCOL_EXECUTABLE, else empty.
 std::string executable_path();

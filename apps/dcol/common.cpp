@@ -8,7 +8,9 @@
 #include <string_view>
 
 #include "commands.hpp"
+#include "dcol/continuation.hpp"
 #include "dcol/core/error.hpp"
+#include "dcol/nlp/solver.hpp"
 #include "dcol/transcription/scheme.hpp"
 
 namespace dcol::cli {
@@ -73,6 +75,33 @@ std::string locate_solver_error(const io::ProblemFile& file, const std::string& 
     return "--ipopt: " + message;
   }
   return file.path + ": " + message;
+}
+
+void check_solver_options(const io::ProblemFile& file) {
+  try {
+    for (const io::StageFile& stage : file.stages)
+      nlp::IpoptSolver(stage.solve.solver).check_options();
+  } catch (const InputError& e) {
+    throw InputError(locate_solver_error(file, e.what()));
+  }
+  if (!file.sweep || file.sweep->warm_start == io::SweepWarmStart::kNone ||
+      file.sweep->neighbour_ipopt.empty() || file.stages.empty()) {
+    return;
+  }
+  const io::Sweep& sweep = *file.sweep;
+  const auto& first = file.stages[static_cast<std::size_t>(sweep.from_stage)];
+  nlp::SolverOptions warm = neighbour_solver_options(first.solve.solver);
+  for (const auto& [name, value] : sweep.neighbour_ipopt) warm.ipopt[name] = value;
+  try {
+    nlp::IpoptSolver(warm).check_options(true);
+  } catch (const InputError& e) {
+    // Located at neighbour_ipopt, as in the member's own solve.
+    io::ProblemFile located = file;
+    for (const auto& entry : sweep.neighbour_ipopt) {
+      located.key_locations.erase("solver.ipopt." + entry.first);
+    }
+    throw InputError(locate_solver_error(located, e.what()));
+  }
 }
 
 namespace {

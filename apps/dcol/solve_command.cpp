@@ -118,6 +118,7 @@ int solve_command(const SolveArgs& given, std::ostream& out, std::ostream& err) 
   }
   io::ProblemFile file = io::load_problem_file(args.file);
   apply_overrides(args.overrides, file);
+  check_solver_options(file);
   if (file.sweep) return sweep_command(args, file, out, err);
   if (args.jobs > 1) {
     throw UsageError("-j runs the members of a sweep in parallel; " + args.file +

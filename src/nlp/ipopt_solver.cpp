@@ -285,9 +285,46 @@ class OptionSetter {
   Ipopt::OptionsList& list_;
 };
 
+// The options of every solve: dcol's defaults, then the warm-start ones, then the user's. No
+// console journal: the library never prints; progress goes through the callback.
+Ipopt::SmartPtr<Ipopt::IpoptApplication> configured_application(const SolverOptions& options,
+                                                                bool warm) {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
+  const OptionSetter set(*app->Options());
+  set("print_level", 0);
+  set("sb", "yes");
+  set("linear_solver", "mumps");
+  set("tol", options.tolerance);
+  set("constr_viol_tol", options.constraint_tolerance);
+  set("max_iter", options.max_iterations);
+  set("max_cpu_time", options.max_cpu_seconds);
+  set("hessian_approximation", options.exact_hessian ? "exact" : "limited-memory");
+  set("nlp_scaling_method", options.user_scaling ? "user-scaling" : "gradient-based");
+  if (warm) {
+    set("warm_start_init_point", "yes");
+    set("warm_start_bound_push", 1e-9);
+    set("warm_start_bound_frac", 1e-9);
+    set("warm_start_slack_bound_push", 1e-9);
+    set("warm_start_slack_bound_frac", 1e-9);
+    set("warm_start_mult_bound_push", 1e-9);
+    set("mu_init", 1e-6);
+  }
+  for (const auto& [name, value] : options.ipopt) {
+    std::visit([&, &name = name](const auto& v) { set(name, v); }, value);
+  }
+  if (app->Initialize("") != Ipopt::Solve_Succeeded) {
+    throw InputError("Ipopt failed to initialise with the given options");
+  }
+  return app;
+}
+
 }  // namespace
 
 IpoptSolver::IpoptSolver(SolverOptions options) : options_(std::move(options)) {}
+
+void IpoptSolver::check_options(bool warm) const {
+  configured_application(options_, warm);
+}
 
 SolveResult IpoptSolver::solve(Problem& problem, const StartPoint& start) const {
   const int n = problem.num_variables();
@@ -302,33 +339,7 @@ SolveResult IpoptSolver::solve(Problem& problem, const StartPoint& start) const 
     throw InputError("warm-start multipliers do not match the problem's size");
   }
 
-  // No console journal: the library never prints; progress goes through the callback.
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
-  const OptionSetter set(*app->Options());
-  set("print_level", 0);
-  set("sb", "yes");
-  set("linear_solver", "mumps");
-  set("tol", options_.tolerance);
-  set("constr_viol_tol", options_.constraint_tolerance);
-  set("max_iter", options_.max_iterations);
-  set("max_cpu_time", options_.max_cpu_seconds);
-  set("hessian_approximation", options_.exact_hessian ? "exact" : "limited-memory");
-  set("nlp_scaling_method", options_.user_scaling ? "user-scaling" : "gradient-based");
-  if (warm) {
-    set("warm_start_init_point", "yes");
-    set("warm_start_bound_push", 1e-9);
-    set("warm_start_bound_frac", 1e-9);
-    set("warm_start_slack_bound_push", 1e-9);
-    set("warm_start_slack_bound_frac", 1e-9);
-    set("warm_start_mult_bound_push", 1e-9);
-    set("mu_init", 1e-6);
-  }
-  for (const auto& [name, value] : options_.ipopt) {
-    std::visit([&, &name = name](const auto& v) { set(name, v); }, value);
-  }
-  if (app->Initialize("") != Ipopt::Solve_Succeeded) {
-    throw InputError("Ipopt failed to initialise with the given options");
-  }
+  const Ipopt::SmartPtr<Ipopt::IpoptApplication> app = configured_application(options_, warm);
 
   SolveResult result;
   Ipopt::SmartPtr<TnlpAdapter> tnlp =

@@ -91,6 +91,10 @@ class IpoptSolver {
   SolverOptions& options() { return options_; }
 
   SolveResult solve(Problem& problem, const StartPoint& start) const;
+  // Throws the InputError that solve() would throw for these options (an option Ipopt rejects,
+  // or options it cannot initialise with), without solving; `warm` as for a start with
+  // multipliers, whose defaults the options then override.
+  void check_options(bool warm = false) const;
 
  private:
   SolverOptions options_;

@@ -1107,6 +1107,20 @@ TEST(ProblemFile, NonFiniteValuesNameTheExpressionAndTheDefinition) {
 
 // ---- Hash, result file and trajectory table -------------------------------------------------
 
+TEST(ProblemFile, IpoptValuesFromText) {
+  using V = std::variant<int, double, std::string>;
+  EXPECT_EQ(dcol::io::ipopt_value("3"), V(3));
+  EXPECT_EQ(dcol::io::ipopt_value("-7"), V(-7));
+  EXPECT_EQ(dcol::io::ipopt_value("2147483647"), V(2147483647));
+  EXPECT_EQ(dcol::io::ipopt_value("2147483648"), V(2147483648.0));
+  EXPECT_EQ(dcol::io::ipopt_value("1e-3"), V(1e-3));
+  EXPECT_EQ(dcol::io::ipopt_value("0.5"), V(0.5));
+  EXPECT_EQ(dcol::io::ipopt_value("yes"), V(std::string("yes")));
+  EXPECT_EQ(dcol::io::ipopt_value("inf"), V(std::string("inf")));
+  EXPECT_EQ(dcol::io::ipopt_value("3x"), V(std::string("3x")));
+  EXPECT_EQ(dcol::io::ipopt_value(""), V(std::string()));
+}
+
 TEST(ProblemFile, HashIsFnv1a64) {
   EXPECT_EQ(dcol::io::fnv1a64_hex(""), "cbf29ce484222325");
   EXPECT_EQ(dcol::io::fnv1a64_hex("a"), "af63dc4c8601ec8c");

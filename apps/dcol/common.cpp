@@ -1,6 +1,4 @@
 // Helpers shared by the commands.
-#include <cerrno>
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -14,23 +12,6 @@
 #include "dcol/transcription/scheme.hpp"
 
 namespace dcol::cli {
-
-namespace {
-
-std::variant<int, double, std::string> ipopt_value(const std::string& s) {
-  errno = 0;
-  char* end = nullptr;
-  const long i = std::strtol(s.c_str(), &end, 10);
-  if (end == s.c_str() + s.size() && errno == 0 && i >= -2147483647L && i <= 2147483647L) {
-    return static_cast<int>(i);
-  }
-  errno = 0;
-  const double d = std::strtod(s.c_str(), &end);
-  if (end == s.c_str() + s.size() && errno == 0 && std::isfinite(d)) return d;
-  return s;
-}
-
-}  // namespace
 
 void apply_overrides(const Overrides& o, io::ProblemFile& file) {
   std::optional<transcription::Scheme> scheme;
@@ -51,12 +32,12 @@ void apply_overrides(const Overrides& o, io::ProblemFile& file) {
     if (o.tolerance) solve.solver.tolerance = *o.tolerance;
     if (o.max_iterations) solve.solver.max_iterations = *o.max_iterations;
     if (o.threads) solve.threads = *o.threads;
-    for (const auto& [name, value] : o.ipopt) solve.solver.ipopt[name] = ipopt_value(value);
+    for (const auto& [name, value] : o.ipopt) solve.solver.ipopt[name] = io::ipopt_value(value);
   };
   apply(file.solve);
   for (io::StageFile& stage : file.stages) apply(stage.solve);
   for (const auto& [name, value] : o.ipopt) {
-    if (file.sweep) file.sweep->neighbour_ipopt[name] = ipopt_value(value);
+    if (file.sweep) file.sweep->neighbour_ipopt[name] = io::ipopt_value(value);
     file.key_locations.erase("solver.ipopt." + name);
     file.key_locations.erase("sweep.neighbour_ipopt." + name);
   }

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <climits>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -40,6 +41,20 @@ ProblemFileError::ProblemFileError(FileLocation where, std::string reason, std::
     : InputError(where.str() + ": " + reason + (excerpt.empty() ? "" : "\n" + excerpt)),
       where_(std::move(where)),
       reason_(std::move(reason)) {}
+
+std::variant<int, double, std::string> ipopt_value(const std::string& text) {
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  errno = 0;
+  const long i = std::strtol(begin, &end, 10);
+  if (!text.empty() && end == begin + text.size() && errno == 0 && i >= INT_MIN && i <= INT_MAX) {
+    return static_cast<int>(i);
+  }
+  errno = 0;
+  const double d = std::strtod(begin, &end);
+  if (!text.empty() && end == begin + text.size() && errno == 0 && std::isfinite(d)) return d;
+  return text;
+}
 
 std::string fnv1a64_hex(const std::string& bytes) {
   std::uint64_t h = 14695981039346656037ull;
@@ -1956,19 +1971,6 @@ class Parser {
                                  "): the warm members would all solve the same problem");
     }
     return index;
-  }
-
-  static std::variant<int, double, std::string> ipopt_value(const std::string& s) {
-    if (!s.empty() && s.find_first_not_of("+-0123456789") == std::string::npos &&
-        s.find_first_of("0123456789") != std::string::npos && s.size() < 10 &&
-        s.find_first_of("+-", 1) == std::string::npos) {
-      return std::stoi(s);
-    }
-    errno = 0;
-    char* end = nullptr;
-    const double v = std::strtod(s.c_str(), &end);
-    if (!s.empty() && end == s.c_str() + s.size() && errno == 0 && std::isfinite(v)) return v;
-    return s;
   }
 
   struct Constant {

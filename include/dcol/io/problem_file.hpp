@@ -134,6 +134,10 @@ struct ProblemFile {
   std::map<std::string, FileLocation> key_locations;
 };
 
+// An Ipopt option's value from its text, in a file or on the command line: an integer when the
+// whole text is one within int's range, else a finite number, else the text.
+std::variant<int, double, std::string> ipopt_value(const std::string& text);
+
 // The hash of a problem file recorded in results: 64-bit FNV-1a of the bytes, 16 hex digits.
 inline constexpr const char* kHashAlgorithm = "FNV-1a-64";
 std::string fnv1a64_hex(const std::string& bytes);

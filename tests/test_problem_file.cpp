@@ -1070,6 +1070,12 @@ TEST(ProblemFileRoute, TheShuttleFilesParse) {
   ASSERT_TRUE(time.stages[2].refinement);
   EXPECT_EQ(time.stages[2].refinement->tolerance, 1e-3);
   EXPECT_EQ(time.stages[2].refinement->max_rounds, 3);
+  // The refined rounds' mapped starts are kept 1e-4 inside their bounds.
+  for (const char* push :
+       {"warm_start_bound_push", "warm_start_slack_bound_push", "warm_start_mult_bound_push"}) {
+    EXPECT_EQ(std::get<double>(time.stages[2].solve.solver.ipopt.at(push)), 1e-4) << push;
+    EXPECT_EQ(time.stages[0].solve.solver.ipopt.count(push), 0u) << push;
+  }
   for (const auto& stage : time.stages) {
     EXPECT_EQ(stage.arguments.number("q3_initial"), 1.9);
     EXPECT_EQ(stage.solve.grids[0].mesh.intervals(), 23);

@@ -26,3 +26,9 @@ continuation:
   - name: time
     warm_start_multipliers: false
     refinement: {tolerance: 1e-3, max_rounds: 3, max_insert: 3}
+    # The refined rounds start from the coarser round's solution mapped onto the finer mesh, with
+    # controls on their bounds; kept 1e-4 inside them (the warm default is 1e-9) the first steps
+    # are not cut short: 67 and 58 iterations instead of 81 and 72. Round 0 starts cold.
+    solver:
+      ipopt: {warm_start_bound_push: 1e-4, warm_start_slack_bound_push: 1e-4,
+              warm_start_mult_bound_push: 1e-4}

@@ -82,10 +82,7 @@ bool secant_applies(const solution::Solution& older, double older_value,
   }
   for (std::size_t ph = 0; ph < older.phases.size(); ++ph) {
     const solution::PhaseTrajectory &p = older.phases[ph], &q = newer.phases[ph];
-    if (p.scheme != q.scheme || p.mesh.nodes().size() != q.mesh.nodes().size() ||
-        p.mesh.nodes() != q.mesh.nodes()) {
-      return false;
-    }
+    if (p.scheme != q.scheme || p.mesh != q.mesh) return false;
   }
   const double step = newer_value - older_value;
   return step != 0.0 && std::isfinite((value - newer_value) / step);

@@ -255,19 +255,14 @@ solution::Solution solve(const ocp::Problem& problem, const SolveOptions& option
   const auto t0 = std::chrono::steady_clock::now();
   Transcription nlp(problem, grids_for(problem, options));
   nlp::StartPoint start;
-  const bool same_layout = previous.nlp.x.size() == nlp.num_variables() &&
-                           previous.nlp.constraint_multipliers.size() == nlp.num_constraints() &&
-                           [&] {
-                             for (std::size_t ph = 0; ph < previous.phases.size(); ++ph) {
-                               const auto& a = previous.phases[ph].mesh.nodes();
-                               const auto& b = nlp.layout().phases[ph].mesh.nodes();
-                               if (a.size() != b.size() || a != b ||
-                                   previous.phases[ph].scheme != nlp.layout().phases[ph].scheme) {
-                                 return false;
-                               }
-                             }
-                             return previous.phases.size() == nlp.layout().phases.size();
-                           }();
+  const auto& phases = nlp.layout().phases;
+  bool same_layout = previous.nlp.x.size() == nlp.num_variables() &&
+                     previous.nlp.constraint_multipliers.size() == nlp.num_constraints() &&
+                     previous.phases.size() == phases.size();
+  for (std::size_t ph = 0; same_layout && ph < phases.size(); ++ph) {
+    same_layout = previous.phases[ph].mesh == phases[ph].mesh &&
+                  previous.phases[ph].scheme == phases[ph].scheme;
+  }
   if (same_layout) {
     start = previous.nlp;
   } else if (options.warm_start_multipliers) {

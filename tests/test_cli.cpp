@@ -693,42 +693,49 @@ TEST(CliSweep, ExitCodeOneUnlessEveryMemberSolves) {
   EXPECT_EQ(r.code, 1);
   EXPECT_THAT(r.out, HasSubstr("0 of 2 members solved"));
   EXPECT_THAT(read_text(dir + "/out/summary.csv"), HasSubstr(",maximum iterations reached,"));
+  // Writes NAME.yaml and solves it into NAME/, progress on (so that stages would show).
+  const auto solve_file = [&](const std::string& name, const std::string& text,
+                              const std::vector<std::string>& options = {}) {
+    write_text(dir + "/" + name + ".yaml", text);
+    std::vector<std::string> args = {"solve", dir + "/" + name + ".yaml", "-o", dir + "/" + name,
+                                     "--no-plots"};
+    args.insert(args.end(), options.begin(), options.end());
+    return run(args);
+  };
+  const std::string family = "model: brachistochrone\ngrid: {intervals: 20}\n";
   // Ipopt options for the warm members alone: the first solves, the second is allowed no
   // iterations.
-  write_text(dir + "/warm.yaml",
-             "model: brachistochrone\ngrid: {intervals: 20}\n"
-             "sweep: {argument: xf, values: [1, 2], neighbour_ipopt: {max_iter: 0}}\n");
-  const CliRun warm = run({"solve", dir + "/warm.yaml", "-o", dir + "/warm", "-q", "--no-plots"});
+  const std::string warm_text =
+      family + "sweep: {argument: xf, values: [1, 2], neighbour_ipopt: {max_iter: 0}}\n";
+  const CliRun warm = solve_file("warm", warm_text);
   EXPECT_EQ(warm.code, 1);
   EXPECT_THAT(warm.out, HasSubstr("1 of 2 members solved"));
   // --ipopt is set after the neighbour options and neighbour_ipopt.
-  const CliRun cli = run({"solve", dir + "/warm.yaml", "-o", dir + "/cli", "-q", "--no-plots",
-                          "--ipopt", "mu_init=1e-4", "--ipopt", "max_iter=50"});
+  const CliRun cli =
+      solve_file("cli", warm_text, {"--ipopt", "mu_init=1e-4", "--ipopt", "max_iter=50"});
   EXPECT_EQ(cli.code, 0) << cli.out;
   const YAML::Node ipopt = YAML::LoadFile(dir + "/cli/member_2_2/result.json")["solver"]["ipopt"];
   EXPECT_EQ(ipopt["mu_init"].as<double>(), 1e-4);
   EXPECT_EQ(ipopt["max_iter"].as<int>(), 50);
-  write_text(dir + "/typo.yaml",
-             "model: brachistochrone\ngrid: {intervals: 20}\n"
-             "sweep: {argument: xf, values: [1, 2], neighbour_ipopt: {max_itr: 0}}\n");
-  const CliRun typo = run({"solve", dir + "/typo.yaml", "-o", dir + "/typo", "-q", "--no-plots"});
+  const CliRun typo = solve_file(
+      "typo", family + "sweep: {argument: xf, values: [1, 2], neighbour_ipopt: {max_itr: 0}}\n");
   EXPECT_EQ(typo.code, 2);
   EXPECT_THAT(typo.err, HasSubstr("typo.yaml:3:66: Ipopt rejected option 'max_itr'"));
   EXPECT_FALSE(fs::exists(dir + "/typo/member_1_1/result.json"));  // found before any solve
   EXPECT_THAT(run({"check", dir + "/typo.yaml"}).err,
               HasSubstr("typo.yaml:3:66: Ipopt rejected option 'max_itr'"));
   // A value the warm members reject is reported at neighbour_ipopt, not at the stage's option.
-  write_text(dir + "/both.yaml",
-             "model: brachistochrone\ngrid: {intervals: 20}\nsolver: {ipopt: {mu_init: 0.1}}\n"
-             "sweep: {argument: xf, values: [1, 2], neighbour_ipopt: {mu_init: -1}}\n");
-  const CliRun both = run({"solve", dir + "/both.yaml", "-o", dir + "/both", "-q", "--no-plots"});
+  const CliRun both =
+      solve_file("both", family +
+                             "solver: {ipopt: {mu_init: 0.1}}\n"
+                             "sweep: {argument: xf, values: [1, 2], neighbour_ipopt: "
+                             "{mu_init: -1}}\n");
   EXPECT_EQ(both.code, 2);
   EXPECT_THAT(both.err, HasSubstr("both.yaml:4:66: Ipopt rejected option 'mu_init'"));
   // A later stage's misspelt option, before the first stage runs.
-  write_text(dir + "/late.yaml",
-             "model: brachistochrone\ngrid: {intervals: 20}\ncontinuation:\n  - name: a\n"
-             "  - name: b\n    solver: {ipopt: {mu_stratgy: adaptive}}\n");
-  const CliRun late = run({"solve", dir + "/late.yaml", "-o", dir + "/late", "--no-plots"});
+  const CliRun late = solve_file("late", family +
+                                             "continuation:\n  - name: a\n  - name: b\n"
+                                             "    solver: {ipopt: {mu_stratgy: adaptive}}\n");
   EXPECT_EQ(late.code, 2);
   EXPECT_THAT(late.err, HasSubstr("late.yaml:6:34: Ipopt rejected option 'mu_stratgy'"));
   EXPECT_THAT(late.err, Not(HasSubstr("stage 1/2")));

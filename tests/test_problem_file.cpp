@@ -1114,7 +1114,7 @@ TEST(ProblemFile, NonFiniteValuesNameTheExpressionAndTheDefinition) {
 // ---- Hash, result file and trajectory table -------------------------------------------------
 
 TEST(ProblemFile, IpoptValuesFromText) {
-  using V = std::variant<int, double, std::string>;
+  using V = dcol::nlp::IpoptValue;
   EXPECT_EQ(dcol::io::ipopt_value("3"), V(3));
   EXPECT_EQ(dcol::io::ipopt_value("-7"), V(-7));
   EXPECT_EQ(dcol::io::ipopt_value("2147483647"), V(2147483647));

@@ -187,7 +187,8 @@ TEST(Tape, HessianReusesTheJacobiansSweepOnlyAtItsPoint) {
   const auto f =
       dcol::ad::make_ad_function("shuttle_arm", 16, 12, ShuttlePoint{dcol::models::ShuttleArm()});
   ASSERT_TRUE(f.hessian_reuses_jacobian());
-  EXPECT_GT(f.workspace_bytes(), 16u * 12u * sizeof(double));
+  // Its workspace holds the tape's rows of tangents: 925 nodes of 16 doubles for the shuttle.
+  EXPECT_GT(f.make_workspace().bytes(), 900u * 16u * sizeof(double));
   Eigen::VectorXd z1(16), z2(16), w = Eigen::VectorXd::LinSpaced(12, -1.0, 1.0);
   z1 << 0.01, -0.02, 0.03, 0.9, 0.4683, 2.0, 1e-3, -2e-3, 1e-3, 0.02, -0.01, 0.03, 300.0, -500.0,
       700.0, 10.0;

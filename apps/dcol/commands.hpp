@@ -113,6 +113,13 @@ std::string locate_solver_error(const io::ProblemFile& file, const std::string& 
 // members' (neighbour_ipopt), before anything is solved: a misspelt option in a late stage is an
 // error at once, not after the stages before it. Throws the located InputError.
 void check_solver_options(const io::ProblemFile& file);
+// The solver options of the first stage a warm-started sweep member runs: the stage's own, with
+// dcol::neighbour_solver_options unless the stage is refined (they would also reach its later
+// rounds, whose starts are mapped from coarser meshes), then the sweep's neighbour_ipopt (in
+// every round of a refined stage).
+nlp::SolverOptions warm_member_options(const io::Sweep& sweep, const io::StageFile& stage);
+// Locates the option errors of a warm member's solve at neighbour_ipopt for the names it sets.
+void locate_at_neighbour_ipopt(const io::Sweep& sweep, io::ProblemFile& file);
 // The path of the dcol executable for child processes: set_executable_path(), else
 // $DCOL_EXECUTABLE, else empty.
 std::string executable_path();

@@ -60,8 +60,9 @@ std::string locate_solver_error(const io::ProblemFile& file, const std::string& 
 
 void check_solver_options(const io::ProblemFile& file) {
   try {
-    for (const io::StageFile& stage : file.stages)
+    for (const io::StageFile& stage : file.stages) {
       nlp::IpoptSolver(stage.solve.solver).check_options();
+    }
   } catch (const InputError& e) {
     throw InputError(locate_solver_error(file, e.what()));
   }
@@ -70,18 +71,26 @@ void check_solver_options(const io::ProblemFile& file) {
     return;
   }
   const io::Sweep& sweep = *file.sweep;
-  const auto& first = file.stages[static_cast<std::size_t>(sweep.from_stage)];
-  nlp::SolverOptions warm = neighbour_solver_options(first.solve.solver);
-  for (const auto& [name, value] : sweep.neighbour_ipopt) warm.ipopt[name] = value;
+  const io::StageFile& first = file.stages[static_cast<std::size_t>(sweep.from_stage)];
   try {
-    nlp::IpoptSolver(warm).check_options(true);
+    nlp::IpoptSolver(warm_member_options(sweep, first)).check_options(true);
   } catch (const InputError& e) {
-    // Located at neighbour_ipopt, as in the member's own solve.
     io::ProblemFile located = file;
-    for (const auto& entry : sweep.neighbour_ipopt) {
-      located.key_locations.erase("solver.ipopt." + entry.first);
-    }
+    locate_at_neighbour_ipopt(sweep, located);
     throw InputError(locate_solver_error(located, e.what()));
+  }
+}
+
+nlp::SolverOptions warm_member_options(const io::Sweep& sweep, const io::StageFile& stage) {
+  nlp::SolverOptions o =
+      stage.refinement ? stage.solve.solver : neighbour_solver_options(stage.solve.solver);
+  for (const auto& [name, value] : sweep.neighbour_ipopt) o.ipopt[name] = value;
+  return o;
+}
+
+void locate_at_neighbour_ipopt(const io::Sweep& sweep, io::ProblemFile& file) {
+  for (const auto& entry : sweep.neighbour_ipopt) {
+    file.key_locations.erase("solver.ipopt." + entry.first);
   }
 }
 

@@ -161,18 +161,9 @@ void run_members(const SolveArgs& args, const io::ProblemFile& file, int first, 
                                          neighbour_value, value)
                      : *neighbour;
       m.secant_from = secant ? before_member : 0;
-      // Close to the member's optimum on the same NLP. Not for a refined first stage: the options
-      // would also apply to its later rounds, whose starts are mapped from coarser meshes.
       io::StageFile& first_stage = member.stages.front();
-      if (!first_stage.refinement) {
-        first_stage.solve.solver = neighbour_solver_options(first_stage.solve.solver);
-      }
-      // The user's options apply even to a refined stage (then to every round), and an error
-      // in one of them is reported at its line in neighbour_ipopt.
-      for (const auto& [name, option] : sweep.neighbour_ipopt) {
-        first_stage.solve.solver.ipopt[name] = option;
-        member.key_locations.erase("solver.ipopt." + name);
-      }
+      first_stage.solve.solver = warm_member_options(sweep, first_stage);
+      locate_at_neighbour_ipopt(sweep, member);
     } else {
       for (const auto& entry : sweep.neighbour_ipopt) {
         member.key_locations.erase("sweep.neighbour_ipopt." + entry.first);

@@ -42,7 +42,7 @@ ProblemFileError::ProblemFileError(FileLocation where, std::string reason, std::
       where_(std::move(where)),
       reason_(std::move(reason)) {}
 
-std::variant<int, double, std::string> ipopt_value(const std::string& text) {
+nlp::IpoptValue ipopt_value(const std::string& text) {
   const char* begin = text.c_str();
   char* end = nullptr;
   errno = 0;
@@ -1566,7 +1566,7 @@ class Parser {
 
   // A map of Ipopt options, each value a number or a text; `key_prefix` + name locates each.
   void ipopt_options(const YAML::Node& n, const std::string& what, const std::string& key_prefix,
-                     std::map<std::string, std::variant<int, double, std::string>>& out) {
+                     nlp::IpoptOptions& out) {
     for (const auto& [name, value] : named_entries(n, what)) {
       if (!value.IsScalar()) {
         fail(value,

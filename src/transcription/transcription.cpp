@@ -1025,11 +1025,12 @@ void Transcription::Impl::assign_instance_workspaces() {
     for_point_instances(points_[p], [&](int i) {
       Instance& inst = instances_[i];
       const ad::VectorFunction& fn = inst.fn(*this);
-      if (!fn.hessian_reuses_jacobian()) return;
-      bytes += fn.workspace_bytes();
+      if (!fn.hessian_reuses_jacobian() || bytes > kInstanceWorkspaceBudget) return;
+      ad::VectorFunction::Workspace ws = fn.make_workspace();
+      bytes += ws.bytes();
       if (bytes > kInstanceWorkspaceBudget) return;
       inst.own_workspace = static_cast<int>(instance_workspaces_.size());
-      instance_workspaces_.push_back(fn.make_workspace());
+      instance_workspaces_.push_back(std::move(ws));
     });
   }
 }

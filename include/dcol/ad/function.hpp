@@ -34,6 +34,8 @@ namespace dcol::ad {
 class FunctionWorkspace {
  public:
   virtual ~FunctionWorkspace() = default;
+  // The bytes its buffers hold.
+  virtual std::size_t bytes() const { return 0; }
 };
 
 // The engine behind a VectorFunction. Jacobian values follow jacobian_pattern() (m x n, sorted by
@@ -56,10 +58,8 @@ class FunctionImpl {
   // Whether derivatives come from a recorded tape (at points where its guards hold).
   virtual bool taped() const { return false; }
   // Whether a Hessian at the point of the workspace's last Jacobian reuses that Jacobian's work
-  // (then a caller that evaluates many points gains from one workspace per point), and the bytes
-  // one workspace holds.
+  // (then a caller that evaluates many points gains from one workspace per point).
   virtual bool hessian_reuses_jacobian() const { return false; }
-  virtual std::size_t workspace_bytes() const { return 0; }
 
  protected:
   FunctionImpl(std::string name, int num_inputs, int num_outputs)
@@ -78,6 +78,7 @@ class VectorFunction {
     Workspace() = default;
     explicit Workspace(std::unique_ptr<FunctionWorkspace> ws) : ws_(std::move(ws)) {}
     FunctionWorkspace& get() { return *ws_; }
+    std::size_t bytes() const { return ws_ != nullptr ? ws_->bytes() : 0; }
 
    private:
     std::unique_ptr<FunctionWorkspace> ws_;
@@ -96,7 +97,6 @@ class VectorFunction {
   const SparsityPattern& hessian_pattern() const { return impl_->hessian_pattern(); }
   bool taped() const { return impl_->taped(); }
   bool hessian_reuses_jacobian() const { return impl_->hessian_reuses_jacobian(); }
-  std::size_t workspace_bytes() const { return impl_->workspace_bytes(); }
 
   Workspace make_workspace() const { return Workspace(impl_->make_workspace()); }
   void eval(Workspace& ws, const double* z, double* out) const { impl_->eval(ws.get(), z, out); }
@@ -170,24 +170,33 @@ inline double nominal_value(int trial, int input) {
   return (s & 1u) ? magnitude : -magnitude;
 }
 
+template <class T>
+std::size_t bytes_of(const std::vector<T>& v) {
+  return v.size() * sizeof(T);
+}
+
 class JacobianBuffers {
  public:
   virtual ~JacobianBuffers() = default;
+  virtual std::size_t bytes() const = 0;
 };
 template <int C>
 class JacobianBuffersOf : public JacobianBuffers {
  public:
   JacobianBuffersOf(int n, int m) : in(n), out(m) {}
+  std::size_t bytes() const override { return bytes_of(in) + bytes_of(out); }
   std::vector<Dual<C>> in, out;
 };
 class HessianBuffers {
  public:
   virtual ~HessianBuffers() = default;
+  virtual std::size_t bytes() const = 0;
 };
 template <int C>
 class HessianBuffersOf : public HessianBuffers {
  public:
   HessianBuffersOf(int n, int m) : in(n), out(m) {}
+  std::size_t bytes() const override { return bytes_of(in) + bytes_of(out); }
   std::vector<Dual2<C>> in, out;
 };
 
@@ -200,6 +209,10 @@ struct TapeBuffers {
         hessian_tangents(separate_hessian_tangents ? static_cast<long>(nodes) * stride : 0, 0.0),
         adjoints(nodes, 0.0),
         hessian_half(static_cast<long>(stride) * stride, 0.0) {}
+  std::size_t bytes() const {
+    return bytes_of(values) + bytes_of(jacobian_tangents) + bytes_of(hessian_tangents) +
+           bytes_of(adjoints) + bytes_of(hessian_half);
+  }
   std::vector<double> values, jacobian_tangents, hessian_tangents, adjoints, hessian_half;
 };
 
@@ -211,6 +224,11 @@ class AdWorkspace : public FunctionWorkspace {
   // The point whose values and tangents the tape's Jacobian buffers hold (when valid).
   std::vector<double> tangents_at;
   bool tangents_valid = false;
+
+  std::size_t bytes() const override {
+    return (jac ? jac->bytes() : 0) + (hess ? hess->bytes() : 0) + (tape ? tape->bytes() : 0) +
+           bytes_of(tangents_at);
+  }
 };
 
 template <class F>
@@ -231,23 +249,6 @@ class AdFunction final : public FunctionImpl {
 
   bool taped() const override { return tape_ != nullptr; }
   bool hessian_reuses_jacobian() const override { return tape_ != nullptr && shared_tangents_; }
-  std::size_t workspace_bytes() const override {
-    const std::size_t ends = static_cast<std::size_t>(num_inputs_ + num_outputs_);
-    std::size_t bytes = 0;
-    if (!jac_columns_.empty()) {
-      dispatch(jac_capacity_, [&](auto c) { bytes += ends * sizeof(Dual<decltype(c)::value>); });
-    }
-    if (!hess_inputs_.empty()) {
-      dispatch(hess_capacity_, [&](auto c) { bytes += ends * sizeof(Dual2<decltype(c)::value>); });
-    }
-    if (tape_ != nullptr) {
-      const std::size_t rows = static_cast<std::size_t>(tape_->size()) * tape_stride_;
-      bytes += sizeof(double) * (rows * (shared_tangents_ ? 1 : 2) + 2 * tape_->size() +
-                                 static_cast<std::size_t>(tape_stride_) * tape_stride_ +
-                                 static_cast<std::size_t>(num_inputs_));
-    }
-    return bytes;
-  }
 
   std::unique_ptr<FunctionWorkspace> make_workspace() const override {
     auto ws = std::make_unique<AdWorkspace>();

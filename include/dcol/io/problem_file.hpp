@@ -16,7 +16,6 @@
 #include <map>
 #include <optional>
 #include <string>
-#include <variant>
 #include <vector>
 
 #include "dcol/core/error.hpp"
@@ -102,7 +101,7 @@ struct Sweep {
   // Ipopt options for the first stage a warm-started member runs, over the stage's own options
   // and dcol::neighbour_solver_options, in every round when that stage is refined
   // (`neighbour_ipopt`).
-  std::map<std::string, std::variant<int, double, std::string>> neighbour_ipopt;
+  nlp::IpoptOptions neighbour_ipopt;
   std::vector<std::string> stages;  // the names of the stages that take the argument
 };
 
@@ -136,7 +135,7 @@ struct ProblemFile {
 
 // An Ipopt option's value from its text, in a file or on the command line: an integer when the
 // whole text is one within int's range, else a finite number, else the text.
-std::variant<int, double, std::string> ipopt_value(const std::string& text);
+nlp::IpoptValue ipopt_value(const std::string& text);
 
 // The hash of a problem file recorded in results: 64-bit FNV-1a of the bytes, 16 hex digits.
 inline constexpr const char* kHashAlgorithm = "FNV-1a-64";

@@ -35,6 +35,10 @@ inline bool succeeded(SolveStatus s) {
   return s == SolveStatus::kSolved || s == SolveStatus::kSolvedAcceptable;
 }
 
+// An Ipopt option's value (the type selects Ipopt's setter) and options by name.
+using IpoptValue = std::variant<int, double, std::string>;
+using IpoptOptions = std::map<std::string, IpoptValue>;
+
 struct SolverOptions {
   double tolerance = 1e-8;
   double constraint_tolerance = 1e-8;
@@ -43,7 +47,7 @@ struct SolverOptions {
   bool exact_hessian = true;  // false: Ipopt's limited-memory approximation
   bool user_scaling = true;   // use the problem's scale factors when it has them
   // Any further Ipopt option by name; the value's type selects the setter.
-  std::map<std::string, std::variant<int, double, std::string>> ipopt;
+  IpoptOptions ipopt;
 };
 
 struct IterationInfo {

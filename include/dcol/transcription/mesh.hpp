@@ -19,6 +19,11 @@ class Mesh {
   double midpoint(int k) const { return 0.5 * (nodes_[k] + nodes_[k + 1]); }
   // The interval containing tau (clamped to the mesh).
   int interval_of(double tau) const;
+  // The same nodes, bit for bit (then solutions on the two meshes correspond entry by entry).
+  bool operator==(const Mesh& other) const {
+    return nodes_.size() == other.nodes_.size() && nodes_ == other.nodes_;
+  }
+  bool operator!=(const Mesh& other) const { return !(*this == other); }
 
  private:
   VectorXd nodes_;

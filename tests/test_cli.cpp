@@ -180,12 +180,17 @@ TEST(CliSolve, WritesTheResultFolder) {
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "phase,t,x,y,v,theta,lambda_x,lambda_y,lambda_v,hamiltonian");
   EXPECT_EQ(count_lines(csv), 1 + 40 * 10 + 1);
-  EXPECT_TRUE(fs::is_regular_file(dir + "/states.png"));
-  EXPECT_TRUE(fs::is_regular_file(dir + "/controls.png"));
-  EXPECT_FALSE(fs::exists(dir + "/path.png"));  // the model has no path constraints
-  EXPECT_TRUE(fs::is_regular_file(dir + "/costates.png"));
-  EXPECT_TRUE(fs::is_regular_file(dir + "/hamiltonian.png"));
-  EXPECT_TRUE(fs::is_regular_file(dir + "/plots.gp"));
+  // SVG plots by default, a panel per column.
+  EXPECT_TRUE(fs::is_regular_file(dir + "/controls.svg"));
+  EXPECT_FALSE(fs::exists(dir + "/path.svg"));  // the model has no path constraints
+  EXPECT_TRUE(fs::is_regular_file(dir + "/costates.svg"));
+  EXPECT_TRUE(fs::is_regular_file(dir + "/hamiltonian.svg"));
+  EXPECT_FALSE(fs::exists(dir + "/plots.gp"));
+  const std::string states = read_text(dir + "/states.svg");
+  EXPECT_THAT(states, HasSubstr("<svg xmlns=\"http://www.w3.org/2000/svg\""));
+  EXPECT_THAT(states, HasSubstr(">brachistochrone: states</text>"));
+  for (const char* name : {">x<", ">y<", ">v<"}) EXPECT_THAT(states, HasSubstr(name));
+  EXPECT_THAT(r.out, HasSubstr("states.svg controls.svg costates.svg hamiltonian.svg"));
 }
 
 TEST(CliSolve, QuietSilencesProgress) {
@@ -195,7 +200,7 @@ TEST(CliSolve, QuietSilencesProgress) {
   EXPECT_EQ(r.code, 0);
   EXPECT_EQ(r.err, "");
   EXPECT_THAT(r.out, HasSubstr("objective 6"));
-  EXPECT_FALSE(fs::exists(dir + "/states.png"));
+  EXPECT_FALSE(fs::exists(dir + "/states.svg"));
 }
 
 TEST(CliSolve, VerboseDescribesTheProblem) {
@@ -321,16 +326,46 @@ TEST(CliSolve, AResultSeedsAnotherSolve) {
 TEST(CliSolve, MissingGnuplotStillWritesTheData) {
   const ScopedEnv env("DCOL_GNUPLOT", "/nonexistent/gnuplot");
   const std::string dir = temp_dir("nognuplot");
-  const CliRun r = run({"solve", problem("bryson_denham.yaml"), "-o", dir, "-q"});
+  const CliRun r =
+      run({"solve", problem("bryson_denham.yaml"), "-o", dir, "-q", "--plot-format", "png"});
   EXPECT_EQ(r.code, 0);
   EXPECT_THAT(r.err, HasSubstr("gnuplot was not found ('/nonexistent/gnuplot'); no plots were "
                                "made"));
   EXPECT_TRUE(fs::is_regular_file(dir + "/result.json"));
   EXPECT_TRUE(fs::is_regular_file(dir + "/trajectory.csv"));
   EXPECT_FALSE(fs::exists(dir + "/states.png"));
-  const CliRun p = run({"plot", dir});
+  const CliRun p = run({"plot", dir, "--plot-format", "png"});
   EXPECT_EQ(p.code, 1);
   EXPECT_THAT(p.err, HasSubstr("gnuplot was not found"));
+  // SVG needs no gnuplot.
+  const CliRun svg = run({"plot", dir});
+  EXPECT_EQ(svg.code, 0) << svg.err;
+  EXPECT_TRUE(fs::is_regular_file(dir + "/states.svg"));
+}
+
+TEST(CliSolve, PlotFormatFromTheFileOrTheCommandLine) {
+  const std::string dir = temp_dir("plot_format");
+  const std::string text =
+      "model: brachistochrone\ngrid: {intervals: 10}\noutput: {plots: [states], plot_format: "
+      "png}\n";
+  write_text(dir + "/png.yaml", text);
+  ASSERT_EQ(run({"solve", dir + "/png.yaml", "-o", dir + "/png", "-q"}).code, 0);
+  EXPECT_GT(fs::file_size(dir + "/png/states.png"), 1000u);
+  EXPECT_TRUE(fs::is_regular_file(dir + "/png/plots.gp"));
+  EXPECT_FALSE(fs::exists(dir + "/png/controls.png"));
+  ASSERT_EQ(
+      run({"solve", dir + "/png.yaml", "-o", dir + "/svg", "-q", "--plot-format", "svg"}).code, 0);
+  EXPECT_TRUE(fs::is_regular_file(dir + "/svg/states.svg"));
+  EXPECT_FALSE(fs::exists(dir + "/svg/states.png"));
+  // A misspelt format: at its line in the file, or as a usage error.
+  write_text(dir + "/bad.yaml", "model: brachistochrone\noutput: {plot_format: svgg}\n");
+  const CliRun bad = run({"solve", dir + "/bad.yaml", "-q"});
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_THAT(bad.err,
+              HasSubstr("bad.yaml:2:23: unknown plot format 'svgg' (did you mean 'svg'?)"));
+  const CliRun usage = run({"solve", dir + "/png.yaml", "--plot-format", "pdf"});
+  EXPECT_EQ(usage.code, 2);
+  EXPECT_THAT(usage.err, HasSubstr("--plot-format: unknown format 'pdf' (svg or png)"));
 }
 
 TEST(CliSolve, PathConstraintsAreTabulatedAndPlotted) {
@@ -368,7 +403,7 @@ output: {samples_per_interval: 2}
     peak = std::max(peak, std::stod(cell));
   }
   EXPECT_NEAR(peak, 1.2, 1e-6);
-  EXPECT_TRUE(fs::is_regular_file(out + "/path.png"));
+  EXPECT_TRUE(fs::is_regular_file(out + "/path.svg"));
   fs::remove_all(out);
 }
 
@@ -539,9 +574,10 @@ TEST(CliSeed, TheSeedCommandWritesTheSeedTrajectory) {
   EXPECT_GT(motion, 3.0);
   EXPECT_LT(motion, 6.0);
   EXPECT_EQ(json_number(json, {"seed", "phases", "0", "samples"}), count_lines(csv) - 1);
-  EXPECT_TRUE(fs::is_regular_file(dir + "/seed/states.png"));
+  EXPECT_TRUE(fs::is_regular_file(dir + "/seed/states.svg"));
   // `dcol plot` reads the seed's result.
   EXPECT_EQ(run({"plot", dir + "/seed", "-o", dir + "/plots"}).code, 0);
+  EXPECT_TRUE(fs::is_regular_file(dir + "/plots/controls.svg"));
   // Models without a seeder are bad input, with a message saying which have one.
   const CliRun none = run({"seed", problem("bryson_denham.yaml")});
   EXPECT_EQ(none.code, 2);
@@ -660,7 +696,8 @@ TEST(CliSweep, PlotsInTheBackgroundAreAllWrittenOrReported) {
   write_text(dir + "/p.yaml",
              "model: brachistochrone\ngrid: {intervals: 20}\n"
              "sweep: {argument: xf, values: [0.5, 1, 1.5, 2, 2.5]}\n");
-  const CliRun r = run({"solve", dir + "/p.yaml", "-o", dir + "/out", "--threads", "2"});
+  const CliRun r =
+      run({"solve", dir + "/p.yaml", "-o", dir + "/out", "--threads", "2", "--plot-format", "png"});
   ASSERT_EQ(r.code, 0) << r.err;
   for (const auto& row : csv_rows(read_text(dir + "/out/summary.csv"))) {
     if (row[0] == "member") continue;
@@ -670,12 +707,20 @@ TEST(CliSweep, PlotsInTheBackgroundAreAllWrittenOrReported) {
       EXPECT_GT(fs::file_size(f), 0u) << f;
     }
   }
+  // The format reaches the processes of -j too.
+  dcol::cli::set_executable_path(kBinary);
+  const CliRun jobs =
+      run({"solve", dir + "/p.yaml", "-o", dir + "/jobs", "-j", "2", "-q", "--plot-format", "png"});
+  ASSERT_EQ(jobs.code, 0) << jobs.err;
+  EXPECT_TRUE(fs::is_regular_file(dir + "/jobs/member_5_2.5/states.png"));
+  EXPECT_FALSE(fs::exists(dir + "/jobs/member_5_2.5/states.svg"));
   // A gnuplot that knows pngcairo but fails on every script.
   write_text(dir + "/gnuplot",
              "#!/bin/sh\nfor a; do [ \"$a\" = plots.gp ] && exit 3; done\nexit 0\n");
   fs::permissions(dir + "/gnuplot", fs::perms::owner_all);
   const ScopedEnv env("DCOL_GNUPLOT", (dir + "/gnuplot").c_str());
-  const CliRun bad = run({"solve", dir + "/p.yaml", "-o", dir + "/bad", "--threads", "2"});
+  const CliRun bad =
+      run({"solve", dir + "/p.yaml", "-o", dir + "/bad", "--threads", "2", "--plot-format", "png"});
   EXPECT_EQ(bad.code, 0) << bad.err;
   for (const std::string member : {"member_1_0.5", "member_3_1.5", "member_5_2.5"}) {
     EXPECT_THAT(bad.err,
@@ -889,8 +934,13 @@ TEST(CliPlot, RemakesThePlotsOfAResult) {
   const std::string dir = temp_dir("plot");
   ASSERT_EQ(run({"solve", problem("two_phase_min_time.yaml"), "-o", dir, "-q", "--no-plots"}).code,
             0);
-  EXPECT_FALSE(fs::exists(dir + "/states.png"));
-  const CliRun r = run({"plot", dir, "-o", dir + "/png"});
+  EXPECT_FALSE(fs::exists(dir + "/states.svg"));
+  const CliRun svg = run({"plot", dir});
+  ASSERT_EQ(svg.code, 0) << svg.err;
+  EXPECT_THAT(svg.out, HasSubstr(dir + "/states.svg"));
+  // One curve per phase, named in the legend.
+  EXPECT_THAT(read_text(dir + "/states.svg"), HasSubstr(">brake</text>"));
+  const CliRun r = run({"plot", dir, "-o", dir + "/png", "--plot-format", "png"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr(dir + "/png/states.png"));
   for (const char* f : {"states.png", "controls.png", "plots.gp"}) {

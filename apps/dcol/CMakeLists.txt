@@ -12,6 +12,7 @@ add_library(dcol_cli_core STATIC
   simulate_command.cpp
   output.cpp
   plot.cpp
+  svg_plot.cpp
   derivative_check.cpp
 )
 target_include_directories(dcol_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -32,7 +32,7 @@ const char* const kMainHelp =
     "  check FILE          validate the problem file, print the NLP's size and check its\n"
     "                      derivatives at the initial guess against finite differences\n"
     "  seed FILE           run the built-in model's seeder alone and write its trajectory\n"
-    "  plot RESULT_DIR     make the PNG plots of a saved result (needs gnuplot)\n"
+    "  plot RESULT_DIR     make the plots of a saved result (SVG, or PNG by gnuplot)\n"
     "  simulate RESULT     integrate the dynamics under the result's controls and compare\n"
     "\n"
     "`dcol COMMAND --help` describes a command's options. `dcol --version` prints the version.\n"
@@ -42,7 +42,7 @@ const char* const kMainHelp =
 const char* const kSolveHelp =
     "usage: dcol solve FILE [OPTIONS]\n"
     "\n"
-    "Solves the problem file FILE and writes result.json, trajectory.csv and PNG plots into the\n"
+    "Solves the problem file FILE and writes result.json, trajectory.csv and SVG plots into the\n"
     "output folder (the file's output.folder, else results/NAME in the working directory).\n"
     "A file with `continuation` runs its stages in order, each from the one before; with\n"
     "`refinement` the grid is refined until the error estimates meet the tolerance; with\n"
@@ -68,6 +68,8 @@ const char* const kSolveHelp =
     "  --threads N             evaluate the grid points' functions in N threads per process\n"
     "                          (0: one per core; default: the cores shared among the jobs)\n"
     "  --no-plots              write the data but no plots\n"
+    "  --plot-format F         svg (written by dcol, the default) or png (made by gnuplot);\n"
+    "                          overrides output.plot_format\n"
     "  -q, --quiet             no progress lines or notes on stderr (errors still appear)\n"
     "  -v, --verbose           also describe the problem and the options before solving\n"
     "  -h, --help              this text\n"
@@ -86,6 +88,7 @@ const char* const kSeedHelp =
     "options:\n"
     "  -o, --output DIR        write the seed into DIR\n"
     "  --no-plots              write the data but no plots\n"
+    "  --plot-format F         svg (the default) or png (gnuplot); overrides output.plot_format\n"
     "  -q, --quiet             no notes on stderr\n"
     "  -h, --help              this text\n"
     "\n"
@@ -116,16 +119,18 @@ const char* const kCheckHelp =
 const char* const kPlotHelp =
     "usage: dcol plot RESULT_DIR [OPTIONS]\n"
     "\n"
-    "Makes PNG plots (states.png, controls.png, path.png and any other column group of the\n"
-    "trajectory table) from a result folder written by `dcol solve`, with gnuplot. The gnuplot\n"
-    "script is kept beside them as plots.gp.\n"
+    "Makes the plots (states, controls, path and any other column group of the trajectory\n"
+    "table) of a result folder written by `dcol solve`: SVG images written by dcol, or PNG\n"
+    "images made by gnuplot, whose script is kept beside them as plots.gp.\n"
     "\n"
     "options:\n"
     "  -o, --output DIR        write the plots into DIR (default: the result folder)\n"
+    "  --plot-format F         svg (the default) or png\n"
     "  -q, --quiet             no notes on stderr\n"
     "  -h, --help              this text\n"
     "\n"
-    "exit codes: 0 plots made, 1 gnuplot missing or failing, 2 not a result folder\n";
+    "exit codes: 0 plots made, 1 plots not written (gnuplot missing or failing, a table that\n"
+    "cannot be read), 2 not a result folder\n";
 
 const char* const kSimulateHelp =
     "usage: dcol simulate RESULT [OPTIONS]\n"
@@ -297,13 +302,21 @@ void member_range(const std::string& v, SolveArgs& s) {
   s.last_member = static_cast<int>(last);
 }
 
+std::string plot_format_value(Arguments& args) {
+  const std::string v = args.value();
+  if (v != "svg" && v != "png") {
+    throw UsageError("--plot-format: unknown format '" + v + "' (svg or png)");
+  }
+  return v;
+}
+
 int parse_solve(Arguments& args, std::ostream& out, std::ostream& err) {
   SolveArgs s;
   bool help = false;
   const std::vector<std::string> known = {
-      "--output", "--scheme",  "--intervals", "--tolerance", "--max-iterations",
-      "--ipopt",  "--threads", "--no-plots",  "--jobs",      "--members",
-      "--quiet",  "--verbose", "--help"};
+      "--output", "--scheme",  "--intervals", "--tolerance",  "--max-iterations",
+      "--ipopt",  "--threads", "--no-plots",  "--jobs",       "--members",
+      "--quiet",  "--verbose", "--help",      "--plot-format"};
   while (!args.done()) {
     const std::string a = args.next();
     if (common_option(a, args, s.verbosity, help) || override_option(a, args, s.overrides)) {
@@ -318,6 +331,8 @@ int parse_solve(Arguments& args, std::ostream& out, std::ostream& err) {
     } else if (a == "--no-plots") {
       args.no_value();
       s.no_plots = true;
+    } else if (a == "--plot-format") {
+      s.plot_format = plot_format_value(args);
     } else if (a.size() > 1 && a[0] == '-') {
       unknown_option(a, known);
     } else {
@@ -363,8 +378,8 @@ int parse_check(Arguments& args, std::ostream& out, std::ostream& err) {
 int parse_seed(Arguments& args, std::ostream& out, std::ostream& err) {
   SeedArgs s;
   bool help = false;
-  const std::vector<std::string> known = {"--output", "--no-plots", "--quiet", "--verbose",
-                                          "--help"};
+  const std::vector<std::string> known = {"--output", "--no-plots", "--plot-format",
+                                          "--quiet",  "--verbose",  "--help"};
   while (!args.done()) {
     const std::string a = args.next();
     if (common_option(a, args, s.verbosity, help)) continue;
@@ -373,6 +388,8 @@ int parse_seed(Arguments& args, std::ostream& out, std::ostream& err) {
     } else if (a == "--no-plots") {
       args.no_value();
       s.no_plots = true;
+    } else if (a == "--plot-format") {
+      s.plot_format = plot_format_value(args);
     } else if (a.size() > 1 && a[0] == '-') {
       unknown_option(a, known);
     } else {
@@ -390,12 +407,15 @@ int parse_seed(Arguments& args, std::ostream& out, std::ostream& err) {
 int parse_plot(Arguments& args, std::ostream& out, std::ostream& err) {
   PlotArgs p;
   bool help = false;
-  const std::vector<std::string> known = {"--output", "--quiet", "--verbose", "--help"};
+  const std::vector<std::string> known = {"--output", "--plot-format", "--quiet", "--verbose",
+                                          "--help"};
   while (!args.done()) {
     const std::string a = args.next();
     if (common_option(a, args, p.verbosity, help)) continue;
     if (a == "-o" || a == "--output") {
       p.output = args.value();
+    } else if (a == "--plot-format") {
+      p.plot_format = plot_format_value(args);
     } else if (a.size() > 1 && a[0] == '-') {
       unknown_option(a, known);
     } else {

@@ -41,6 +41,7 @@ struct SolveArgs {
   std::string output;  // empty: the file's output folder
   Overrides overrides;
   bool no_plots = false;
+  std::optional<std::string> plot_format;  // overrides the file's output.plot_format
   Verbosity verbosity;
   int jobs = 1;  // a sweep's members in this many processes
   // A sweep's members first..last (1-based, inclusive) only, as one chunk; 0: every member.
@@ -52,6 +53,7 @@ struct SeedArgs {
   std::string file;
   std::string output;  // empty: the file's output folder with /seed appended
   bool no_plots = false;
+  std::optional<std::string> plot_format;  // overrides the file's output.plot_format
   Verbosity verbosity;
 };
 
@@ -66,6 +68,7 @@ struct CheckArgs {
 struct PlotArgs {
   std::string result;  // the result folder (or its result.json)
   std::string output;  // empty: the result folder
+  std::string plot_format = "svg";
   Verbosity verbosity;
 };
 

@@ -423,6 +423,7 @@ OutputReport write_outputs(const io::ProblemFile& file, const solution::Solution
   }
   if (request.plots && !groups.empty()) {
     PlotRequest plot;
+    plot.format = request.plot_format;
     plot.folder = request.folder;
     plot.csv = csv;
     plot.title = file.name;

@@ -1,6 +1,6 @@
 // The result folder of `dcol solve`: result.json (io::ResultFile with the CLI's sections),
 // trajectory.csv (io::TrajectoryTable with the state, control, path, costate and Hamiltonian
-// groups) and the PNG plots. To report more, add a section or a column group in write_outputs
+// groups) and the plots. To report more, add a section or a column group in write_outputs
 // (output.cpp); readers (`dcol plot`, read_result_summary) list the groups from the result
 // itself.
 #pragma once
@@ -35,6 +35,7 @@ void write_warm_start_origin(io::JsonWriter& w, const SweepMember& m);
 struct OutputRequest {
   std::string folder;
   bool plots = true;  // false: no plots whatever the file asks
+  PlotFormat plot_format = PlotFormat::kSvg;
   double parse_seconds = 0.0;
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
   std::string diagnosis;  // the explanation of an evaluation error, or empty

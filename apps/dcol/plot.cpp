@@ -13,7 +13,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "dcol/core/error.hpp"
 #include "dcol/core/version.hpp"
+#include "svg_plot.hpp"
 
 extern char** environ;
 
@@ -102,12 +104,90 @@ std::string single_quoted(const std::string& s) {  // a gnuplot single-quoted st
   return r + "'";
 }
 
+// The SVG images, written here and now: the table read once, a panel per column of a group, a
+// curve per phase.
+void write_svg_plots(const PlotRequest& request, const fs::path& folder, PlotOutcome& outcome) {
+  std::ifstream csv(request.csv);
+  std::string line;
+  if (!csv || !std::getline(csv, line)) {
+    outcome.message = "cannot read the trajectory table '" + request.csv + "'";
+    return;
+  }
+  const std::vector<std::string> header = split_csv_line(line);
+  std::vector<std::string> phases;
+  std::vector<int> phase_of_row;
+  std::vector<std::vector<double>> columns(header.size());
+  for (long row = 2; std::getline(csv, line); ++row) {
+    const std::vector<std::string> cells = split_csv_line(line);
+    if (cells.size() != header.size()) {
+      outcome.message = request.csv + ":" + std::to_string(row) + ": " +
+                        std::to_string(cells.size()) + " cells where the header has " +
+                        std::to_string(header.size());
+      return;
+    }
+    const auto at = std::find(phases.begin(), phases.end(), cells[0]);
+    phase_of_row.push_back(static_cast<int>(at - phases.begin()));
+    if (at == phases.end()) phases.push_back(cells[0]);
+    for (std::size_t c = 1; c < cells.size(); ++c) {
+      char* end = nullptr;
+      const double v = std::strtod(cells[c].c_str(), &end);
+      columns[c].push_back(end != cells[c].c_str() && *end == '\0' ? v : std::nan(""));
+    }
+  }
+  outcome.ok = true;
+  for (const auto& [group, names] : request.groups) {
+    std::vector<SvgPanel> panels;
+    for (const std::string& name : names) {
+      const auto it =
+          std::find(header.begin() + std::min<std::size_t>(2, header.size()), header.end(), name);
+      if (it == header.end()) continue;
+      const std::vector<double>& values = columns[it - header.begin()];
+      SvgPanel panel;
+      panel.title = name;
+      for (std::size_t p = 0; p < phases.size(); ++p) {
+        SvgCurve curve;
+        if (phases.size() > 1) curve.label = phases[p];
+        for (std::size_t r = 0; r < phase_of_row.size(); ++r) {
+          if (phase_of_row[r] != static_cast<int>(p)) continue;
+          curve.x.push_back(columns[1][r]);
+          curve.y.push_back(values[r]);
+        }
+        panel.curves.push_back(std::move(curve));
+      }
+      panels.push_back(std::move(panel));
+    }
+    if (panels.empty()) continue;
+    const std::string file = (folder / (group + ".svg")).string();
+    std::ofstream out(file);
+    out << svg_figure(request.title + ": " + group, "t", panels);
+    if (!out) {
+      outcome.ok = false;
+      outcome.message = "cannot write the plot '" + file + "'";
+      return;
+    }
+    outcome.files.push_back(file);
+  }
+}
+
 }  // namespace
+
+PlotFormat parse_plot_format(const std::string& text, const std::string& where) {
+  if (text == "svg") return PlotFormat::kSvg;
+  if (text == "png") return PlotFormat::kPng;
+  throw InputError(where + ": unknown plot format '" + text + "' (svg or png)");
+}
 
 PendingPlots start_plots(const PlotRequest& request) {
   PendingPlots pending;
   pending.folder = request.folder;
   PlotOutcome& outcome = pending.outcome;
+  if (request.format == PlotFormat::kSvg) {
+    std::error_code ec;
+    const fs::path folder = fs::absolute(request.folder, ec);
+    fs::create_directories(folder, ec);
+    write_svg_plots(request, folder, outcome);
+    return pending;
+  }
   const char* env = std::getenv("DCOL_GNUPLOT");
   const std::string gnuplot = env != nullptr && *env != '\0' ? env : "gnuplot";
   std::error_code ec;

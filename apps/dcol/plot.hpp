@@ -1,9 +1,10 @@
-// PNG plots of a trajectory table (trajectory.csv) made by gnuplot: one image per column group
-// (states.png, controls.png, path.png, ...), a panel per column, a curve per phase.
+// Plots of a trajectory table (trajectory.csv): one image per column group (states, controls,
+// path, costates, hamiltonian), a panel per column, a curve per phase.
 //
-// The gnuplot script is kept beside the images (plots.gp) so the plots can be remade or edited by
-// hand. The program is $DCOL_GNUPLOT when set, else `gnuplot` on the PATH; the pngcairo terminal
-// is used when gnuplot has it, else png.
+// SVG (the default) is written by dcol itself (svg_plot.hpp). PNG is made by gnuplot, whose script
+// is kept beside the images (plots.gp) so the plots can be remade or edited by hand; the program
+// is $DCOL_GNUPLOT when set, else `gnuplot` on the PATH, with its pngcairo terminal when it has
+// it, else png.
 #pragma once
 
 #include <deque>
@@ -13,7 +14,12 @@
 
 namespace dcol::cli {
 
+enum class PlotFormat { kSvg, kPng };
+// "svg" or "png"; anything else throws InputError naming `where`.
+PlotFormat parse_plot_format(const std::string& text, const std::string& where);
+
 struct PlotRequest {
+  PlotFormat format = PlotFormat::kSvg;
   std::string folder;  // where the images and the script go
   std::string csv;     // the trajectory table
   std::string title;   // shown above each image
@@ -28,11 +34,13 @@ struct PlotOutcome {
   std::string message;             // why not, when !ok
 };
 
-// Never throws for a missing or failing gnuplot: the outcome says what happened.
+// Never throws for a missing or failing gnuplot or an unreadable table: the outcome says what
+// happened.
 PlotOutcome make_plots(const PlotRequest& request);
 
 // The same in two steps: start_plots writes the script and starts gnuplot without waiting for it
-// (outcome already final when there is nothing to run), finish_plots waits and checks the images.
+// (outcome already final when there is nothing to run, as for SVG), finish_plots waits and checks
+// the images.
 struct PendingPlots {
   std::string folder;
   bool running = false;

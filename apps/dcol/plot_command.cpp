@@ -1,4 +1,4 @@
-// dcol plot: the PNG plots of a saved result folder, from its trajectory table.
+// dcol plot: the plots (SVG or PNG) of a saved result folder, from its trajectory table.
 #include <filesystem>
 
 #include "commands.hpp"
@@ -23,6 +23,7 @@ int plot_command(const PlotArgs& args, std::ostream& out, std::ostream& err) {
   const std::string csv = (folder / summary.trajectory_file).string();
   if (!fs::is_regular_file(csv, ec)) throw InputError(csv + ": the trajectory table is missing");
   PlotRequest request;
+  request.format = parse_plot_format(args.plot_format, "--plot-format");
   request.folder =
       args.output.empty() ? (folder.empty() ? std::string(".") : folder.string()) : args.output;
   request.csv = csv;

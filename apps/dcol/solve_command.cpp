@@ -134,6 +134,8 @@ int solve_command(const SolveArgs& given, std::ostream& out, std::ostream& err) 
   request.folder = args.output.empty() ? file.output.folder : args.output;
   if (!args.output.empty()) file.key_locations.erase("output.folder");
   request.plots = !args.no_plots;
+  request.plot_format =
+      parse_plot_format(args.plot_format.value_or(file.output.plot_format), "output.plot_format");
   request.parse_seconds = parse_seconds;
   request.started = t_start;
   const RouteRun run = solve_and_write(file, nullptr, progress, request);

@@ -185,6 +185,8 @@ void run_members(const SolveArgs& args, const io::ProblemFile& file, int first, 
     OutputRequest request;
     request.folder = (fs::path(folder) / member_folder(k, members, value)).string();
     request.plots = !args.no_plots;
+    request.plot_format = parse_plot_format(args.plot_format.value_or(member.output.plot_format),
+                                            "output.plot_format");
     request.parse_seconds = seconds_since(t0);
     request.started = t0;
     request.member = m;
@@ -263,6 +265,7 @@ std::vector<std::string> child_options(const SolveArgs& args) {
   if (o.threads) a.insert(a.end(), {"--threads", std::to_string(*o.threads)});
   for (const auto& [name, value] : o.ipopt) a.insert(a.end(), {"--ipopt", name + "=" + value});
   if (args.no_plots) a.push_back("--no-plots");
+  if (args.plot_format) a.insert(a.end(), {"--plot-format", *args.plot_format});
   if (args.verbosity.quiet) a.push_back("--quiet");
   if (args.verbosity.verbose) a.push_back("--verbose");
   return a;

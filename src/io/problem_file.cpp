@@ -121,7 +121,9 @@ const std::vector<std::string> kPhaseGuessKeys = {"time", "states", "controls"};
 const std::vector<std::string> kSolverKeys = {
     "tolerance", "constraint_tolerance", "max_iterations", "max_cpu_seconds",
     "hessian",   "user_scaling",         "ipopt"};
-const std::vector<std::string> kOutputKeys = {"folder", "plots", "samples_per_interval"};
+const std::vector<std::string> kOutputKeys = {"folder", "plots", "plot_format",
+                                              "samples_per_interval"};
+const std::vector<std::string> kPlotFormats = {"svg", "png"};
 const std::vector<std::string> kPlotNames = {"states", "controls", "path", "costates",
                                              "hamiltonian"};
 const std::vector<std::string> kSchemeNames = {"trapezoidal", "hermite-simpson",
@@ -1688,6 +1690,14 @@ class Parser {
           }
         }
       }
+    }
+    if (n["plot_format"]) {
+      const std::string f = scalar(n["plot_format"], "'plot_format' of 'output'");
+      if (std::find(kPlotFormats.begin(), kPlotFormats.end(), f) == kPlotFormats.end()) {
+        fail(n["plot_format"], "unknown plot format '" + f + "'" + suggestion(f, kPlotFormats) +
+                                   "; the formats are: " + join(kPlotFormats));
+      }
+      o.plot_format = f;
     }
     if (n["samples_per_interval"]) {
       o.samples_per_interval =

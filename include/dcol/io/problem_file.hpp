@@ -57,7 +57,8 @@ struct OutputOptions {
   bool plot_path = true;
   bool plot_costates = true;
   bool plot_hamiltonian = true;
-  int samples_per_interval = 10;  // of the dense grid of trajectory.csv and the plots
+  std::string plot_format = "svg";  // "svg" (written by dcol) or "png" (made by gnuplot)
+  int samples_per_interval = 10;    // of the dense grid of trajectory.csv and the plots
 };
 
 // One solve of a file's route, complete: the top-level keys with the stage's replacements.

@@ -1,0 +1,248 @@
+#include "svg_plot.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace dcol::cli {
+
+namespace {
+
+constexpr double kPanelWidth = 520, kPanelHeight = 340;
+constexpr double kLeft = 78, kRight = 18, kTop = 30, kBottom = 46;  // the plot area's margins
+constexpr double kTitleHeight = 36, kLegendHeight = 30;
+constexpr const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e",
+                                    "#9467bd", "#8c564b", "#e377c2", "#7f7f7f"};
+constexpr int kNumColours = sizeof(kColours) / sizeof(kColours[0]);
+
+std::string escaped(const std::string& s) {
+  std::string r;
+  for (const char c : s) {
+    switch (c) {
+      case '&':
+        r += "&amp;";
+        break;
+      case '<':
+        r += "&lt;";
+        break;
+      case '>':
+        r += "&gt;";
+        break;
+      case '"':
+        r += "&quot;";
+        break;
+      default:
+        r += c;
+    }
+  }
+  return r;
+}
+
+// Pixel coordinates to a tenth: to_chars, as a figure has thousands of them.
+std::string fixed(double v) {
+  char buf[32];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 1);
+  return ec == std::errc() ? std::string(buf, end) : std::string("0");
+}
+
+// A tick value with the digits its step needs: fixed-point for moderate magnitudes ("0.3", not
+// 0.30000000000000004), else scientific ("-1.5e+09").
+std::string tick_label(double v, double step, double magnitude) {
+  if (std::abs(v) < 1e-9 * step) v = 0.0;
+  const int step_exponent = static_cast<int>(std::floor(std::log10(step) + 1e-9));
+  char buf[40];
+  if (magnitude >= 1e-3 && magnitude < 1e5) {
+    std::snprintf(buf, sizeof buf, "%.*f", std::max(0, -step_exponent), v);
+  } else {
+    const int magnitude_exponent = static_cast<int>(std::floor(std::log10(magnitude) + 1e-9));
+    std::snprintf(buf, sizeof buf, "%.*e", std::clamp(magnitude_exponent - step_exponent, 0, 14),
+                  v);
+  }
+  return buf;
+}
+
+void text(std::string& out, double x, double y, const char* anchor, const std::string& s,
+          const char* extra = "") {
+  out += "<text x=\"" + fixed(x) + "\" y=\"" + fixed(y) + "\" text-anchor=\"" + anchor + "\"" +
+         extra + ">" + escaped(s) + "</text>\n";
+}
+
+// Indices of the points of [begin, end) to draw: all of them, or when there are more than four
+// per pixel column each column's first, lowest, highest and last.
+std::vector<int> drawn_points(const std::vector<double>& px, const std::vector<double>& py,
+                              int begin, int end, double width) {
+  std::vector<int> keep;
+  if (end - begin <= 4 * static_cast<int>(width)) {
+    for (int i = begin; i < end; ++i) keep.push_back(i);
+    return keep;
+  }
+  int i = begin;
+  while (i < end) {
+    const long column = std::lround(std::floor(px[i]));
+    int first = i, low = i, high = i, last = i;
+    for (; i < end && std::lround(std::floor(px[i])) == column; ++i) {
+      if (py[i] < py[low]) low = i;
+      if (py[i] > py[high]) high = i;
+      last = i;
+    }
+    int picked[] = {first, low, high, last};
+    std::sort(std::begin(picked), std::end(picked));
+    for (int k = 0; k < 4; ++k) {
+      if (k == 0 || picked[k] != picked[k - 1]) keep.push_back(picked[k]);
+    }
+  }
+  return keep;
+}
+
+void draw_panel(std::string& out, const SvgPanel& panel, const std::string& x_label, double ox,
+                double oy, const std::vector<std::string>& labels) {
+  const double x0 = ox + kLeft, x1 = ox + kPanelWidth - kRight;
+  const double y0 = oy + kTop, y1 = oy + kPanelHeight - kBottom;
+  text(out, ox + kPanelWidth / 2, oy + 20, "middle", panel.title, " font-weight=\"bold\"");
+  const double inf = std::numeric_limits<double>::infinity();
+  double xlo = inf, xhi = -inf, ylo = inf, yhi = -inf;
+  for (const SvgCurve& c : panel.curves) {
+    for (std::size_t i = 0; i < c.x.size() && i < c.y.size(); ++i) {
+      if (!std::isfinite(c.x[i]) || !std::isfinite(c.y[i])) continue;
+      xlo = std::min(xlo, c.x[i]);
+      xhi = std::max(xhi, c.x[i]);
+      ylo = std::min(ylo, c.y[i]);
+      yhi = std::max(yhi, c.y[i]);
+    }
+  }
+  out += "<rect x=\"" + fixed(x0) + "\" y=\"" + fixed(y0) + "\" width=\"" + fixed(x1 - x0) +
+         "\" height=\"" + fixed(y1 - y0) + "\" fill=\"none\" stroke=\"#000\"/>\n";
+  if (!(xlo <= xhi)) {
+    text(out, (x0 + x1) / 2, (y0 + y1) / 2, "middle", "no finite values");
+    return;
+  }
+  // Time runs over exactly its range; values get room up to whole ticks.
+  const SvgAxis ax = nice_axis(xlo, xhi, 6, false), ay = nice_axis(ylo, yhi);
+  auto sx = [&](double x) { return x0 + (x - ax.lo) / (ax.hi - ax.lo) * (x1 - x0); };
+  auto sy = [&](double y) { return y1 - (y - ay.lo) / (ay.hi - ay.lo) * (y1 - y0); };
+  const double xstep = ax.ticks.size() > 1 ? ax.ticks[1] - ax.ticks[0] : ax.hi - ax.lo;
+  const double ystep = ay.ticks.size() > 1 ? ay.ticks[1] - ay.ticks[0] : ay.hi - ay.lo;
+  const double xmag = std::max(std::abs(ax.lo), std::abs(ax.hi));
+  const double ymag = std::max(std::abs(ay.lo), std::abs(ay.hi));
+  std::string grid;
+  for (const double t : ax.ticks) {
+    grid += "M" + fixed(sx(t)) + " " + fixed(y0) + "V" + fixed(y1);
+    text(out, sx(t), y1 + 16, "middle", tick_label(t, xstep, xmag));
+  }
+  for (const double t : ay.ticks) {
+    grid += "M" + fixed(x0) + " " + fixed(sy(t)) + "H" + fixed(x1);
+    text(out, x0 - 6, sy(t) + 4, "end", tick_label(t, ystep, ymag));
+  }
+  out += "<path d=\"" + grid + "\" stroke=\"#ddd\" fill=\"none\"/>\n";
+  text(out, (x0 + x1) / 2, y1 + 36, "middle", x_label);
+  for (std::size_t c = 0; c < panel.curves.size(); ++c) {
+    const SvgCurve& curve = panel.curves[c];
+    const auto at = std::find(labels.begin(), labels.end(), curve.label);
+    const int colour =
+        at == labels.end() ? static_cast<int>(c) : static_cast<int>(at - labels.begin());
+    const int n = static_cast<int>(std::min(curve.x.size(), curve.y.size()));
+    std::vector<double> px(n), py(n);
+    for (int i = 0; i < n; ++i) {
+      px[i] = sx(curve.x[i]);
+      py[i] = sy(curve.y[i]);
+    }
+    std::string d;
+    for (int i = 0; i < n;) {
+      while (i < n && !(std::isfinite(px[i]) && std::isfinite(py[i]))) ++i;
+      const int begin = i;
+      while (i < n && std::isfinite(px[i]) && std::isfinite(py[i])) ++i;
+      const std::vector<int> keep = drawn_points(px, py, begin, i, x1 - x0);
+      for (std::size_t k = 0; k < keep.size(); ++k) {
+        d += (k == 0 ? "M" : "L") + fixed(px[keep[k]]) + " " + fixed(py[keep[k]]);
+      }
+      // A single point would draw nothing as a path: a dot instead.
+      if (keep.size() == 1) {
+        out += "<circle cx=\"" + fixed(px[keep[0]]) + "\" cy=\"" + fixed(py[keep[0]]) +
+               "\" r=\"2\" fill=\"" + kColours[colour % kNumColours] + "\"/>\n";
+      }
+    }
+    if (!d.empty()) {
+      out += "<path d=\"" + d + "\" stroke=\"" + kColours[colour % kNumColours] +
+             "\" stroke-width=\"1.5\" fill=\"none\" stroke-linejoin=\"round\"/>\n";
+    }
+  }
+}
+
+}  // namespace
+
+SvgAxis nice_axis(double lo, double hi, int target, bool widen) {
+  SvgAxis axis;
+  if (!std::isfinite(lo) || !std::isfinite(hi)) {
+    axis.ticks = {0.0, 0.5, 1.0};
+    return axis;
+  }
+  if (lo > hi) std::swap(lo, hi);
+  if (hi - lo <= 1e-12 * std::max(std::abs(lo), std::abs(hi))) {
+    const double pad = lo == 0.0 ? 1.0 : 0.01 * std::abs(lo);
+    lo -= pad;
+    hi += pad;
+  }
+  const double raw = (hi - lo) / std::max(target, 1);
+  const double power = std::pow(10.0, std::floor(std::log10(raw)));
+  double step = 10.0 * power;
+  for (const double m : {1.0, 2.0, 5.0}) {
+    if (m * power >= raw) {
+      step = m * power;
+      break;
+    }
+  }
+  if (widen) {
+    const double first = std::floor(lo / step + 1e-9), last = std::ceil(hi / step - 1e-9);
+    axis.lo = first * step;
+    axis.hi = last * step;
+  } else {
+    axis.lo = lo;
+    axis.hi = hi;
+  }
+  const double first = std::ceil(axis.lo / step - 1e-9), last = std::floor(axis.hi / step + 1e-9);
+  for (double k = first; k <= last + 0.5; k += 1.0) axis.ticks.push_back(k * step);
+  return axis;
+}
+
+std::string svg_figure(const std::string& title, const std::string& x_label,
+                       const std::vector<SvgPanel>& panels) {
+  const int n = std::max<int>(1, static_cast<int>(panels.size()));
+  const int cols = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
+  const int rows = (n + cols - 1) / cols;
+  std::vector<std::string> labels;
+  for (const SvgPanel& p : panels) {
+    for (const SvgCurve& c : p.curves) {
+      if (!c.label.empty() && std::find(labels.begin(), labels.end(), c.label) == labels.end()) {
+        labels.push_back(c.label);
+      }
+    }
+  }
+  const double width = cols * kPanelWidth;
+  const double height = kTitleHeight + rows * kPanelHeight + (labels.empty() ? 0 : kLegendHeight);
+  std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  out += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + fixed(width) + "\" height=\"" +
+         fixed(height) + "\" viewBox=\"0 0 " + fixed(width) + " " + fixed(height) +
+         "\" font-family=\"sans-serif\" font-size=\"12\">\n";
+  out += "<rect width=\"100%\" height=\"100%\" fill=\"#fff\"/>\n";
+  text(out, width / 2, 24, "middle", title, " font-size=\"16\" font-weight=\"bold\"");
+  for (int i = 0; i < static_cast<int>(panels.size()); ++i) {
+    draw_panel(out, panels[i], x_label, (i % cols) * kPanelWidth,
+               kTitleHeight + (i / cols) * kPanelHeight, labels);
+  }
+  if (!labels.empty()) {
+    const double y = kTitleHeight + rows * kPanelHeight + kLegendHeight / 2;
+    const double entry = 150;
+    double x = width / 2 - entry * static_cast<double>(labels.size()) / 2;
+    for (std::size_t k = 0; k < labels.size(); ++k, x += entry) {
+      out += "<path d=\"M" + fixed(x) + " " + fixed(y) + "H" + fixed(x + 30) + "\" stroke=\"" +
+             kColours[k % kNumColours] + "\" stroke-width=\"2\"/>\n";
+      text(out, x + 36, y + 4, "start", labels[k]);
+    }
+  }
+  out += "</svg>\n";
+  return out;
+}
+
+}  // namespace dcol::cli

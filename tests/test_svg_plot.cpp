@@ -46,6 +46,10 @@ TEST(SvgAxis, TicksAtOneTwoOrFiveTimesAPowerOfTen) {
   EXPECT_NEAR(small.lo, 0.0, 1e-15);
   EXPECT_NEAR(small.hi, 0.01, 1e-15);
   EXPECT_EQ(small.ticks.size(), 6u);  // step 0.002
+  // A distance held at zero to the solver's tolerance starts the axis at zero.
+  const SvgAxis distance = nice_axis(-1e-8, 11.5);
+  EXPECT_DOUBLE_EQ(distance.lo, 0);
+  EXPECT_DOUBLE_EQ(distance.hi, 15);
 }
 
 TEST(SvgAxis, EmptyAndNonFiniteRanges) {

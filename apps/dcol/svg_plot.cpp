@@ -194,14 +194,16 @@ SvgAxis nice_axis(double lo, double hi, int target, bool widen) {
     }
   }
   if (widen) {
-    const double first = std::floor(lo / step + 1e-9), last = std::ceil(hi / step - 1e-9);
+    // Data a millionth of a step beyond a tick (a bound met to the solver's tolerance) does
+    // not add a tick.
+    const double first = std::floor(lo / step + 1e-6), last = std::ceil(hi / step - 1e-6);
     axis.lo = first * step;
     axis.hi = last * step;
   } else {
     axis.lo = lo;
     axis.hi = hi;
   }
-  const double first = std::ceil(axis.lo / step - 1e-9), last = std::floor(axis.hi / step + 1e-9);
+  const double first = std::ceil(axis.lo / step - 1e-6), last = std::floor(axis.hi / step + 1e-6);
   for (double k = first; k <= last + 0.5; k += 1.0) axis.ticks.push_back(k * step);
   return axis;
 }

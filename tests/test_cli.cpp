@@ -952,6 +952,21 @@ TEST(CliPlot, RemakesThePlotsOfAResult) {
   const CliRun bad = run({"plot", temp_dir("empty")});
   EXPECT_EQ(bad.code, 2);
   EXPECT_THAT(bad.err, HasSubstr("not a result folder"));
+  // A damaged table: named at its row and column, no images.
+  const std::string damaged = temp_dir("plot_damaged");
+  fs::copy(dir + "/result.json", damaged + "/result.json");
+  std::string csv = read_text(dir + "/trajectory.csv");
+  const std::size_t third = csv.find('\n', csv.find('\n') + 1) + 1;
+  csv.replace(csv.find(',', csv.find(',', third) + 1) + 1, 1, "x");
+  write_text(damaged + "/trajectory.csv", csv);
+  const CliRun broken = run({"plot", damaged});
+  EXPECT_EQ(broken.code, 1);
+  EXPECT_THAT(broken.err, HasSubstr(damaged + "/trajectory.csv:3: '"));
+  EXPECT_THAT(broken.err, HasSubstr("' in column 'x' is not a number"));
+  EXPECT_FALSE(fs::exists(damaged + "/states.svg"));
+  write_text(damaged + "/trajectory.csv", csv.substr(0, third) + "accelerate,0\n");
+  EXPECT_THAT(run({"plot", damaged}).err,
+              HasSubstr("trajectory.csv:3: 2 cells where the header has 8"));
 }
 
 TEST(CliSimulate, FollowsTheCollocatedStates) {

@@ -129,9 +129,19 @@ void write_svg_plots(const PlotRequest& request, const fs::path& folder, PlotOut
     phase_of_row.push_back(static_cast<int>(at - phases.begin()));
     if (at == phases.end()) phases.push_back(cells[0]);
     for (std::size_t c = 1; c < cells.size(); ++c) {
+      // Empty: a column of another phase.
+      if (cells[c].empty()) {
+        columns[c].push_back(std::nan(""));
+        continue;
+      }
       char* end = nullptr;
       const double v = std::strtod(cells[c].c_str(), &end);
-      columns[c].push_back(end != cells[c].c_str() && *end == '\0' ? v : std::nan(""));
+      if (end == cells[c].c_str() || *end != '\0') {
+        outcome.message = request.csv + ":" + std::to_string(row) + ": '" + cells[c] +
+                          "' in column '" + header[c] + "' is not a number";
+        return;
+      }
+      columns[c].push_back(v);
     }
   }
   outcome.ok = true;

@@ -107,6 +107,56 @@ TEST(Writers, JsonRoundTripsAndCanStartAnotherSolve) {
   }
 }
 
+// A saved result restarts a solve as the in-memory solution would: the same values and the same
+// multipliers (costates, path, bound and interpolation densities, boundary, linkage, time
+// bounds) mapped onto another mesh.
+TEST(Writers, JsonKeepsTheMultipliersForAWarmRestart) {
+  const double l = 1.0 / 9.0;
+  dcol::ocp::Problem bounded = dcol::models::bryson_denham(l);
+  const struct {
+    const char* name;
+    dcol::ocp::Problem problem;
+    Scheme scheme;
+  } cases[] = {
+      {"brachistochrone, trapezoidal", dcol::models::brachistochrone(), Scheme::kTrapezoidal},
+      {"brachistochrone, compressed", dcol::models::brachistochrone(),
+       Scheme::kHermiteSimpsonCompressed},
+      {"bryson-denham (state bound)", bounded, Scheme::kHermiteSimpsonSeparated},
+      {"two phases (linkage, free times)", dcol::models::two_phase_min_time(),
+       Scheme::kHermiteSimpsonSeparated},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    dcol::SolveOptions o;
+    o.grid = {c.scheme, Mesh::uniform(12)};
+    const auto s = dcol::solve(c.problem, o);
+    ASSERT_TRUE(s.succeeded()) << s.message;
+    const std::string path = ::testing::TempDir() + "/dcol_multipliers.json";
+    {
+      std::ofstream f(path);
+      dcol::solution::write_json(f, s);
+    }
+    const auto r = dcol::solution::read_json(path);
+    std::remove(path.c_str());
+    std::vector<dcol::transcription::PhaseGrid> grids(
+        c.problem.num_phases(), {Scheme::kHermiteSimpsonSeparated, Mesh::uniform(17)});
+    const dcol::transcription::Transcription nlp(c.problem, grids);
+    const dcol::nlp::StartPoint from_memory = dcol::warm_start(nlp, s);
+    const dcol::nlp::StartPoint from_file = dcol::warm_start(nlp, r);
+    ASSERT_TRUE(from_memory.has_multipliers());
+    ASSERT_TRUE(from_file.has_multipliers());
+    auto same = [](const VectorXd& a, const VectorXd& b) {
+      return a.size() == b.size() &&
+             (a - b).lpNorm<Eigen::Infinity>() <= 1e-13 * (1.0 + a.lpNorm<Eigen::Infinity>());
+    };
+    EXPECT_TRUE(same(from_file.x, from_memory.x));
+    EXPECT_TRUE(same(from_file.constraint_multipliers, from_memory.constraint_multipliers));
+    EXPECT_TRUE(same(from_file.bound_lower_multipliers, from_memory.bound_lower_multipliers));
+    EXPECT_TRUE(same(from_file.bound_upper_multipliers, from_memory.bound_upper_multipliers));
+    EXPECT_GT(from_file.constraint_multipliers.lpNorm<Eigen::Infinity>(), 0.0);
+  }
+}
+
 TEST(Writers, MalformedResultFilesNameTheProblem) {
   const std::string path = ::testing::TempDir() + "/dcol_bad.json";
   {

@@ -18,7 +18,8 @@ const std::vector<std::string>& solution_keys() {
       "status",          "succeeded",          "message",
       "objective",       "iterations",         "setup_seconds",
       "wall_seconds",    "evaluation_seconds", "primal_infeasibility",
-      "parameter_names", "parameters",         "phases"};
+      "parameter_names", "parameters",         "phases",
+      "multipliers"};
   return keys;
 }
 

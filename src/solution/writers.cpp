@@ -65,9 +65,31 @@ void write_json(std::ostream& out, const Solution& s) {
     w.key("derivatives").rows(p.derivatives);
     w.key("mid_states").rows(p.mid_states);
     w.key("mid_controls").rows(p.mid_controls);
+    if (p.costates.cols() > 0) {
+      // The multiplier estimates, so that a saved result warm-starts the dual side as well.
+      w.key("multipliers").begin_object();
+      w.key("costates").rows(p.costates);
+      w.field("hamiltonian", p.hamiltonian);
+      w.key("path").rows(p.path_multipliers);
+      w.key("bound_lower").rows(p.bound_lower_density);
+      w.key("bound_upper").rows(p.bound_upper_density);
+      w.key("interpolation").rows(p.interpolation_density);
+      w.field("boundary", p.boundary_multipliers);
+      w.end_object();
+    }
     w.end_object();
   }
   w.end_array();
+  if (!s.time_bound_multipliers.empty()) {
+    w.key("multipliers").begin_object();
+    w.field("linkage", s.linkage_multipliers);
+    w.key("time_bounds").begin_array();
+    for (const Eigen::Vector4d& z : s.time_bound_multipliers) w.value(VectorXd(z));
+    w.end_array();
+    w.field("parameter_lower", s.parameter_lower_multipliers);
+    w.field("parameter_upper", s.parameter_upper_multipliers);
+    w.end_object();
+  }
   w.end_object();
 }
 
@@ -126,6 +148,38 @@ std::vector<std::string> names(const std::string& path, const YAML::Node& n) {
   return v;
 }
 
+// The multiplier estimates of a phase, each with the shape write_json gave it. Rows of a matrix
+// without columns are written as empty arrays, so a matrix may have no rows at all.
+void read_multipliers(const std::string& path, const YAML::Node& m, PhaseTrajectory& p) {
+  const Index nx = static_cast<Index>(p.state_names.size());
+  const Index nu = static_cast<Index>(p.control_names.size());
+  const Index nodes = p.mesh.nodes().size();
+  auto shaped = [&](const char* key, Index rows, Index cols) {
+    const YAML::Node n = need(path, m, key);
+    if (n.IsSequence() && n.size() == 0 && rows * cols == 0) return MatrixXd(rows, cols);
+    const MatrixXd a = matrix(path, n, rows);
+    if (a.cols() != cols) {
+      fail(path, n, std::string(key) + ": expected " + std::to_string(cols) + " columns");
+    }
+    return a;
+  };
+  p.costates = shaped("costates", nx, nodes);
+  p.hamiltonian = vector(path, need(path, m, "hamiltonian"));
+  if (p.hamiltonian.size() != nodes && p.hamiltonian.size() != 0) {
+    fail(path, m, "hamiltonian: expected one value per node");
+  }
+  const YAML::Node path_rows = need(path, m, "path");
+  p.path_multipliers = shaped("path", path_rows.IsSequence() ? path_rows.size() : 0, nodes);
+  p.bound_lower_density = shaped("bound_lower", nx + nu, nodes);
+  p.bound_upper_density = shaped("bound_upper", nx + nu, nodes);
+  // Only the separated Hermite-Simpson scheme has interpolation rows.
+  const YAML::Node interpolation = need(path, m, "interpolation");
+  if (!interpolation.IsSequence() || interpolation.size() > 0) {
+    p.interpolation_density = shaped("interpolation", nx, nodes - 1);
+  }
+  p.boundary_multipliers = vector(path, need(path, m, "boundary"));
+}
+
 }  // namespace
 
 Solution read_json(const std::string& path) {
@@ -178,7 +232,27 @@ Solution read_json(const std::string& path) {
       p.mid_controls =
           nu > 0 ? matrix(path, need(path, ph, "mid_controls"), nu) : MatrixXd(0, nodes - 1);
     }
+    // Optional: results of solves without multipliers, and older files.
+    if (const YAML::Node m = ph["multipliers"]; m.IsDefined()) read_multipliers(path, m, p);
     s.phases.push_back(std::move(p));
+  }
+  if (const YAML::Node m = root["multipliers"]; m.IsDefined()) {
+    s.linkage_multipliers = vector(path, need(path, m, "linkage"));
+    const YAML::Node times = need(path, m, "time_bounds");
+    if (!times.IsSequence() || times.size() != s.phases.size()) {
+      fail(path, times, "expected one array of 4 time-bound multipliers per phase");
+    }
+    for (const auto& t : times) {
+      const VectorXd z = vector(path, t);
+      if (z.size() != 4) fail(path, t, "expected 4 time-bound multipliers");
+      s.time_bound_multipliers.emplace_back(z);
+    }
+    s.parameter_lower_multipliers = vector(path, need(path, m, "parameter_lower"));
+    s.parameter_upper_multipliers = vector(path, need(path, m, "parameter_upper"));
+    if (s.parameter_lower_multipliers.size() != s.parameters.size() ||
+        s.parameter_upper_multipliers.size() != s.parameters.size()) {
+      fail(path, m, "parameter multipliers need one entry per parameter");
+    }
   }
   return s;
 }

@@ -1,7 +1,8 @@
 // Writers of solutions: a CSV of a phase's trajectory sampled on given times (one column per
 // state and control, named), and a JSON document of the whole solution (status, statistics,
-// each phase's nodes, states, controls and midpoints, parameters) that read_solution_json reads
-// back, so that a saved result can start another solve.
+// each phase's nodes, states, controls and midpoints, parameters, and the multiplier estimates
+// when the solve has them) that read_json reads back, so that a saved result can start another
+// solve, multipliers included.
 #pragma once
 
 #include <ostream>

@@ -831,8 +831,16 @@ TEST(CliShuttle, Table1FileReachesTheStoredOptima) {
     EXPECT_EQ(m["status"].as<std::string>(), "solved");
     EXPECT_NEAR(m["objective"].as<double>() / reference[k], 1.0, 1e-6) << "member " << k + 1;
     // The first member runs both stages; the others the wall stage only.
-    const YAML::Node stages = YAML::LoadFile(dir + "/" + m["folder"].as<std::string>() +
-                                             "/result.json")["continuation"]["stages"];
+    const YAML::Node continuation =
+        YAML::LoadFile(dir + "/" + m["folder"].as<std::string>() + "/result.json")["continuation"];
+    const YAML::Node stages = continuation["stages"];
+    // Where each member's route started: the guess, the neighbour, then secants.
+    EXPECT_EQ(continuation["start"].as<std::string>(),
+              k == 0   ? std::string("the problem's guess")
+              : k == 1 ? std::string("a neighbour's solution")
+                       : "the secant through members " + std::to_string(k - 1) + " and " +
+                             std::to_string(k))
+        << "member " << k + 1;
     ASSERT_EQ(stages.size(), k == 0 ? 2u : 1u) << "member " << k + 1;
     EXPECT_EQ(stages[stages.size() - 1]["name"].as<std::string>(), "wall");
     // The wall stage's barrier start is the file's for the first member, the neighbour

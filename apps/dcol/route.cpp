@@ -88,7 +88,7 @@ RouteOutcome run_route(const io::ProblemFile& file, const solution::Solution* st
   out.result.stages.reserve(n);  // `previous` points into it
   const solution::Solution* previous = start;
   if (previous != nullptr) {
-    out.start = "a neighbour's solution";
+    out.start = "a neighbour's solution";  // a sweep's caller names a secant start
   } else if (file.start) {
     previous = &*file.start;
     out.start = "the result " + file.start_path;

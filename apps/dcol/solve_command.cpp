@@ -86,6 +86,10 @@ RouteRun solve_and_write(const io::ProblemFile& file, const solution::Solution* 
   } catch (const InputError& e) {
     throw InputError(locate_solver_error(file, e.what()));
   }
+  if (start != nullptr && request.member && request.member->secant_from > 0) {
+    run.route.start = "the secant through members " + std::to_string(request.member->secant_from) +
+                      " and " + std::to_string(request.member->warm_start_from);
+  }
   if (!run.route.evaluation_error.empty()) {
     const io::StageFile& stage = file.stages[static_cast<std::size_t>(run.route.failed_stage)];
     const auto why = io::explain_non_finite(stage.expressions, run.route.evaluation_error);

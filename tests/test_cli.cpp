@@ -323,6 +323,42 @@ TEST(CliSolve, AResultSeedsAnotherSolve) {
               HasSubstr("\"guess_from\": \"" + dir + "/first/result.json\""));
 }
 
+// A result's multipliers start the next solve's dual side unless the guess says otherwise.
+TEST(CliSolve, AResultsMultipliersWarmStartUnlessSwitchedOff) {
+  const std::string dir = temp_dir("guess_multipliers");
+  ASSERT_EQ(run({"solve", problem("two_phase_min_time.yaml"), "-o", dir + "/coarse", "-q",
+                 "--no-plots", "--intervals", "10"})
+                .code,
+            0);
+  int iterations[2] = {0, 0};
+  for (const bool multipliers : {true, false}) {
+    const std::string name = multipliers ? "dual" : "values";
+    write_text(dir + "/" + name + ".yaml",
+               std::string("model: two_phase_min_time\ngrid: {intervals: 20}\n") +
+                   "guess: {from: coarse, multipliers: " + (multipliers ? "true" : "false") +
+                   "}\n");
+    const CliRun r =
+        run({"solve", dir + "/" + name + ".yaml", "-o", dir + "/" + name, "-q", "--no-plots"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    iterations[multipliers ? 0 : 1] =
+        dcol::solution::read_json(dir + "/" + name + "/result.json").iterations;
+  }
+  EXPECT_LT(iterations[0], iterations[1] / 2);
+  // A null multiplier in the file is an error at its place, not a garbage start.
+  std::string json = read_text(dir + "/coarse/result.json");
+  const std::size_t costates = json.find("\"costates\": [");
+  ASSERT_NE(costates, std::string::npos);
+  const std::size_t number = json.find_first_of("-0123456789", costates + 14);
+  json.replace(number, json.find_first_of(",]", number) - number, "null");
+  write_text(dir + "/coarse/result.json", json);
+  const CliRun bad = run({"solve", dir + "/dual.yaml", "-q", "--no-plots"});
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_THAT(bad.err, HasSubstr("costates: multipliers must be finite"));
+  write_text(dir + "/stray.yaml", "model: two_phase_min_time\nguess: {multipliers: false}\n");
+  EXPECT_THAT(run({"solve", dir + "/stray.yaml", "-q"}).err,
+              HasSubstr("'multipliers' of 'guess' needs 'from'"));
+}
+
 TEST(CliSolve, MissingGnuplotStillWritesTheData) {
   const ScopedEnv env("DCOL_GNUPLOT", "/nonexistent/gnuplot");
   const std::string dir = temp_dir("nognuplot");
@@ -341,6 +377,18 @@ TEST(CliSolve, MissingGnuplotStillWritesTheData) {
   const CliRun svg = run({"plot", dir});
   EXPECT_EQ(svg.code, 0) << svg.err;
   EXPECT_TRUE(fs::is_regular_file(dir + "/states.svg"));
+}
+
+// A plot that cannot be written is reported even when quiet; the data and the other plots are
+// still written.
+TEST(CliSolve, PlotFailuresAreReportedWhenQuiet) {
+  const std::string dir = temp_dir("plot_failure");
+  fs::create_directories(dir + "/states.svg");  // a folder where the image should go
+  const CliRun r = run({"solve", problem("brachistochrone.yaml"), "-o", dir, "-q"});
+  EXPECT_EQ(r.code, 0);
+  EXPECT_THAT(r.err, HasSubstr("cannot write the plot '" + dir + "/states.svg'"));
+  EXPECT_TRUE(fs::is_regular_file(dir + "/controls.svg"));
+  EXPECT_TRUE(fs::is_regular_file(dir + "/result.json"));
 }
 
 TEST(CliSolve, PlotFormatFromTheFileOrTheCommandLine) {
@@ -972,9 +1020,28 @@ TEST(CliPlot, RemakesThePlotsOfAResult) {
   EXPECT_THAT(broken.err, HasSubstr(damaged + "/trajectory.csv:3: '"));
   EXPECT_THAT(broken.err, HasSubstr("' in column 'x' is not a number"));
   EXPECT_FALSE(fs::exists(damaged + "/states.svg"));
+  // gnuplot would skip the cell; the table is checked before either format.
+  const CliRun broken_png = run({"plot", damaged, "--plot-format", "png"});
+  EXPECT_EQ(broken_png.code, 1);
+  EXPECT_THAT(broken_png.err, HasSubstr("' in column 'x' is not a number"));
   write_text(damaged + "/trajectory.csv", csv.substr(0, third) + "accelerate,0\n");
   EXPECT_THAT(run({"plot", damaged}).err,
               HasSubstr("trajectory.csv:3: 2 cells where the header has 8"));
+  // A header alone is no table, in either format.
+  write_text(damaged + "/trajectory.csv", csv.substr(0, csv.find('\n') + 1));
+  for (const char* format : {"svg", "png"}) {
+    const CliRun empty = run({"plot", damaged, "--plot-format", format});
+    EXPECT_EQ(empty.code, 1) << format;
+    EXPECT_THAT(empty.err, HasSubstr("the trajectory table has no rows")) << format;
+  }
+  // Windows line endings, blank lines and spaces around the cells are read as the table.
+  std::string crlf;
+  for (const char c : read_text(dir + "/trajectory.csv"))
+    crlf += c == '\n' ? std::string(" \r\n") : std::string(1, c);
+  write_text(damaged + "/trajectory.csv", crlf + "\r\n");
+  const CliRun windows = run({"plot", damaged});
+  EXPECT_EQ(windows.code, 0) << windows.err;
+  EXPECT_EQ(read_text(damaged + "/states.svg"), read_text(dir + "/states.svg"));
 }
 
 TEST(CliSimulate, FollowsTheCollocatedStates) {

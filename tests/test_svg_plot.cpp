@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "svg_plot.hpp"
 
@@ -65,6 +67,23 @@ TEST(SvgAxis, EmptyAndNonFiniteRanges) {
   EXPECT_DOUBLE_EQ(bad.hi, 1);
 }
 
+TEST(SvgAxis, ExtremeMagnitudesGiveFiniteAxes) {
+  for (const auto& [lo, hi] : {std::pair{-1e300, 1e300}, std::pair{5e-324, 5e-324},
+                               std::pair{0.0, 5e-324}, std::pair{1e300, 1e300}}) {
+    SCOPED_TRACE(std::to_string(lo) + " " + std::to_string(hi));
+    const SvgAxis a = nice_axis(lo, hi);
+    EXPECT_TRUE(std::isfinite(a.lo) && std::isfinite(a.hi));
+    EXPECT_LT(a.lo, a.hi);
+    EXPECT_LE(a.lo, lo);
+    EXPECT_GE(a.hi, hi);
+    EXPECT_GE(a.ticks.size(), 2u);
+    EXPECT_LE(a.ticks.size(), 100u);
+  }
+  // Beyond 1e300 a value is not drawn (its axis arithmetic would overflow).
+  const SvgAxis beyond = nice_axis(0, 1.7e308);
+  EXPECT_DOUBLE_EQ(beyond.hi, 1);
+}
+
 TEST(SvgFigure, CurvesAreDrawnWhereTheirValuesAre) {
   // One panel: the plot area spans x 78..502 and y 66..330 (title band 36, margins 30 and 46).
   const std::string svg = svg_figure("diagonal", "t", {{"y", {{"", {0, 1}, {0, 1}}}}});
@@ -89,6 +108,13 @@ TEST(SvgFigure, NonFiniteValuesBreakTheCurve) {
   EXPECT_THAT(dot, HasSubstr("<circle"));
   const std::string none = svg_figure("none", "t", {{"y", {{"", {0, 1}, {nan, nan}}}}});
   EXPECT_THAT(none, HasSubstr("no finite values"));
+}
+
+TEST(SvgFigure, HugeValuesAreGaps) {
+  const std::string svg = svg_figure("big", "t", {{"y", {{"", {0, 1, 2}, {0, 1.7e308, 1}}}}});
+  EXPECT_EQ(count(svg, "<circle"), 2);  // the two finite points, apart
+  EXPECT_THAT(svg, Not(HasSubstr("nan")));
+  EXPECT_THAT(svg, Not(HasSubstr("inf")));
 }
 
 TEST(SvgFigure, LongCurvesKeepEveryPixelColumnsExtremes) {
@@ -119,6 +145,30 @@ TEST(SvgFigure, TextIsEscapedAndNamedCurvesGetALegend) {
   EXPECT_EQ(count(svg, "stroke=\"#d62728\" stroke-width=\"1.5\""), 2);
   // Two panels side by side: 1040 wide.
   EXPECT_THAT(svg, HasSubstr("width=\"1040.0\""));
+}
+
+TEST(SvgFigure, ControlCharactersAndBrokenUtf8AreReplaced) {
+  const std::string svg = svg_figure("acc\x01\xff \xce\x94t", "t", {{"x", {{"", {0, 1}, {0, 1}}}}});
+  EXPECT_THAT(svg, HasSubstr(">acc\xef\xbf\xbd\xef\xbf\xbd \xce\x94t</text>"));
+  EXPECT_THAT(svg, Not(HasSubstr("\x01")));
+}
+
+TEST(SvgFigure, TheLegendFitsTheFigureAndListsWhatIsDrawn) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<SvgCurve> curves;
+  for (const char* name : {"accelerate_to_cruise", "cruise_at_constant_speed", "brake_to_rest",
+                           "hold_position_until_the_end"}) {
+    curves.push_back({name, {0, 1}, {0, 1}});
+  }
+  curves.push_back({"empty_phase", {0, 1}, {nan, nan}});
+  const std::string svg = svg_figure("legend", "t", {{"x", curves}});
+  for (const char* name : {"accelerate_to_cruise", "hold_position_until_the_end"}) {
+    EXPECT_EQ(count(svg, std::string(">") + name + "</text>"), 1) << name;
+  }
+  EXPECT_EQ(count(svg, ">empty_phase</text>"), 0);
+  // One panel is 520 wide: the names take two rows, none starts left of the figure.
+  EXPECT_THAT(svg, Not(HasSubstr("<path d=\"M-")));
+  EXPECT_THAT(svg, HasSubstr("height=\"426.0\""));  // 36 + 340 + 30 + 20
 }
 
 }  // namespace

@@ -435,12 +435,12 @@ OutputReport write_outputs(const io::ProblemFile& file, const solution::Solution
       outcome.ok = outcome.gnuplot_found = true;
       outcome.files = pending.files;
       for (const PlotQueue::Failure& f : request.plot_queue->add(std::move(pending))) {
-        report.notes.push_back(f.folder + ": " + f.message);
+        report.warnings.push_back(f.folder + ": " + f.message);
       }
     } else {
       outcome = finish_plots(pending);
     }
-    if (!outcome.ok) report.notes.push_back(outcome.message);
+    if (!outcome.ok) report.warnings.push_back(outcome.message);
     for (const std::string& f : outcome.files) {
       report.files.push_back(fs::path(f).filename().string());
     }

@@ -51,9 +51,10 @@ struct OutputRequest {
 
 struct OutputReport {
   std::string folder;
-  std::vector<std::string> files;  // names inside the folder
-  std::vector<std::string> notes;  // for stderr: trimmed samples, missing gnuplot, ...
-  double total_seconds = 0.0;      // result.json's times.total_seconds
+  std::vector<std::string> files;     // names inside the folder
+  std::vector<std::string> notes;     // for stderr: trimmed samples, ...
+  std::vector<std::string> warnings;  // for stderr even when quiet: plots not made
+  double total_seconds = 0.0;         // result.json's times.total_seconds
 };
 
 // Throws InputError when the folder cannot be made or a file cannot be written.

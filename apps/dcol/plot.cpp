@@ -104,62 +104,91 @@ std::string single_quoted(const std::string& s) {  // a gnuplot single-quoted st
   return r + "'";
 }
 
-// The SVG images, written here and now: the table read once, a panel per column of a group, a
-// curve per phase.
-void write_svg_plots(const PlotRequest& request, const fs::path& folder, PlotOutcome& outcome) {
-  std::ifstream csv(request.csv);
+// The trajectory table, read once for either format and checked cell by cell: a damaged table is
+// reported at its row and column instead of being drawn wrong.
+struct Table {
+  std::vector<std::string> header;
+  std::vector<std::string> phases;  // in order of appearance
+  std::vector<int> phase_of_row;
+  std::vector<std::vector<double>> columns;  // columns[0] unused (the phase names)
+};
+
+std::string trimmed(const std::string& s) {
+  const std::size_t b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
+}
+
+bool read_table(const std::string& path, Table& t, std::string& message) {
+  std::ifstream csv(path);
   std::string line;
   if (!csv || !std::getline(csv, line)) {
-    outcome.message = "cannot read the trajectory table '" + request.csv + "'";
-    return;
+    message = "cannot read the trajectory table '" + path + "'";
+    return false;
   }
-  const std::vector<std::string> header = split_csv_line(line);
-  std::vector<std::string> phases;
-  std::vector<int> phase_of_row;
-  std::vector<std::vector<double>> columns(header.size());
+  for (const std::string& name : split_csv_line(line)) t.header.push_back(trimmed(name));
+  if (t.header.size() < 2 || t.header[0] != "phase" || t.header[1] != "t") {
+    message = path + ":1: the header does not start with 'phase,t'";
+    return false;
+  }
+  t.columns.resize(t.header.size());
   for (long row = 2; std::getline(csv, line); ++row) {
-    const std::vector<std::string> cells = split_csv_line(line);
-    if (cells.size() != header.size()) {
-      outcome.message = request.csv + ":" + std::to_string(row) + ": " +
-                        std::to_string(cells.size()) + " cells where the header has " +
-                        std::to_string(header.size());
-      return;
+    if (trimmed(line).empty()) continue;
+    std::vector<std::string> cells = split_csv_line(line);
+    if (cells.size() != t.header.size()) {
+      message = path + ":" + std::to_string(row) + ": " + std::to_string(cells.size()) +
+                " cells where the header has " + std::to_string(t.header.size());
+      return false;
     }
-    const auto at = std::find(phases.begin(), phases.end(), cells[0]);
-    phase_of_row.push_back(static_cast<int>(at - phases.begin()));
-    if (at == phases.end()) phases.push_back(cells[0]);
+    for (std::string& c : cells) c = trimmed(c);
+    const auto at = std::find(t.phases.begin(), t.phases.end(), cells[0]);
+    t.phase_of_row.push_back(static_cast<int>(at - t.phases.begin()));
+    if (at == t.phases.end()) t.phases.push_back(cells[0]);
     for (std::size_t c = 1; c < cells.size(); ++c) {
       // Empty: a column of another phase.
       if (cells[c].empty()) {
-        columns[c].push_back(std::nan(""));
+        t.columns[c].push_back(std::nan(""));
         continue;
       }
+      errno = 0;
       char* end = nullptr;
       const double v = std::strtod(cells[c].c_str(), &end);
-      if (end == cells[c].c_str() || *end != '\0') {
-        outcome.message = request.csv + ":" + std::to_string(row) + ": '" + cells[c] +
-                          "' in column '" + header[c] + "' is not a number";
-        return;
+      const bool overflow = errno == ERANGE && std::isinf(v);
+      if (end == cells[c].c_str() || *end != '\0' || overflow) {
+        message = path + ":" + std::to_string(row) + ": '" + cells[c] + "' in column '" +
+                  t.header[c] +
+                  (overflow ? "' is beyond the range of a double" : "' is not a number");
+        return false;
       }
-      columns[c].push_back(v);
+      t.columns[c].push_back(v);
     }
   }
+  if (t.phase_of_row.empty()) {
+    message = path + ": the trajectory table has no rows";
+    return false;
+  }
+  return true;
+}
+
+// The SVG images, written here and now: a panel per column of a group, a curve per phase. Every
+// group is tried; the outcome lists the images written and the first failure.
+void write_svg_plots(const PlotRequest& request, const Table& table, const fs::path& folder,
+                     PlotOutcome& outcome) {
   outcome.ok = true;
   for (const auto& [group, names] : request.groups) {
     std::vector<SvgPanel> panels;
     for (const std::string& name : names) {
-      const auto it =
-          std::find(header.begin() + std::min<std::size_t>(2, header.size()), header.end(), name);
-      if (it == header.end()) continue;
-      const std::vector<double>& values = columns[it - header.begin()];
+      const auto it = std::find(table.header.begin() + 2, table.header.end(), name);
+      if (it == table.header.end()) continue;
+      const std::vector<double>& values = table.columns[it - table.header.begin()];
       SvgPanel panel;
       panel.title = name;
-      for (std::size_t p = 0; p < phases.size(); ++p) {
+      for (std::size_t p = 0; p < table.phases.size(); ++p) {
         SvgCurve curve;
-        if (phases.size() > 1) curve.label = phases[p];
-        for (std::size_t r = 0; r < phase_of_row.size(); ++r) {
-          if (phase_of_row[r] != static_cast<int>(p)) continue;
-          curve.x.push_back(columns[1][r]);
+        if (table.phases.size() > 1) curve.label = table.phases[p];
+        for (std::size_t r = 0; r < table.phase_of_row.size(); ++r) {
+          if (table.phase_of_row[r] != static_cast<int>(p)) continue;
+          curve.x.push_back(table.columns[1][r]);
           curve.y.push_back(values[r]);
         }
         panel.curves.push_back(std::move(curve));
@@ -170,10 +199,11 @@ void write_svg_plots(const PlotRequest& request, const fs::path& folder, PlotOut
     const std::string file = (folder / (group + ".svg")).string();
     std::ofstream out(file);
     out << svg_figure(request.title + ": " + group, "t", panels);
+    out.close();
     if (!out) {
+      if (outcome.ok) outcome.message = "cannot write the plot '" + file + "'";
       outcome.ok = false;
-      outcome.message = "cannot write the plot '" + file + "'";
-      return;
+      continue;
     }
     outcome.files.push_back(file);
   }
@@ -191,18 +221,17 @@ PendingPlots start_plots(const PlotRequest& request) {
   PendingPlots pending;
   pending.folder = request.folder;
   PlotOutcome& outcome = pending.outcome;
+  std::error_code ec;
+  const fs::path folder = fs::absolute(request.folder, ec);
+  fs::create_directories(folder, ec);
+  Table table;
+  if (!read_table(request.csv, table, outcome.message)) return pending;
   if (request.format == PlotFormat::kSvg) {
-    std::error_code ec;
-    const fs::path folder = fs::absolute(request.folder, ec);
-    fs::create_directories(folder, ec);
-    write_svg_plots(request, folder, outcome);
+    write_svg_plots(request, table, folder, outcome);
     return pending;
   }
   const char* env = std::getenv("DCOL_GNUPLOT");
   const std::string gnuplot = env != nullptr && *env != '\0' ? env : "gnuplot";
-  std::error_code ec;
-  const fs::path folder = fs::absolute(request.folder, ec);
-  fs::create_directories(folder, ec);
   const std::string log = (folder / "plots.log").string();
 
   // Which terminal: pngcairo when this gnuplot has it, else the libgd png terminal.
@@ -218,18 +247,8 @@ PendingPlots start_plots(const PlotRequest& request) {
   outcome.gnuplot_found = true;
   const std::string terminal = probe.status == 0 ? "pngcairo" : "png";
 
-  std::ifstream csv(request.csv);
-  std::string header_line;
-  if (!csv || !std::getline(csv, header_line)) {
-    outcome.message = "cannot read the trajectory table '" + request.csv + "'";
-    return pending;
-  }
-  const std::vector<std::string> header = split_csv_line(header_line);
-  std::vector<std::string> phases;
-  for (std::string line; std::getline(csv, line);) {
-    const std::string phase = line.substr(0, line.find(','));
-    if (std::find(phases.begin(), phases.end(), phase) == phases.end()) phases.push_back(phase);
-  }
+  const std::vector<std::string>& header = table.header;
+  const std::vector<std::string>& phases = table.phases;
   const fs::path csv_path = fs::absolute(request.csv, ec);
   const std::string data =
       csv_path.parent_path() == folder ? csv_path.filename().string() : csv_path.string();

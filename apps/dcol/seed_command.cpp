@@ -146,9 +146,7 @@ int seed_command(const SeedArgs& args, std::ostream& out, std::ostream& err) {
   out << "results in " << folder << ":";
   for (const std::string& f : files) out << " " << f;
   out << "\n";
-  if (!plot_note.empty() && (!args.verbosity.quiet || plot_note.rfind("gnuplot", 0) == 0)) {
-    err << plot_note << "\n";
-  }
+  if (!plot_note.empty()) err << plot_note << "\n";
   return kSolved;
 }
 

@@ -248,9 +248,10 @@ int solve_command(const SolveArgs& given, std::ostream& out, std::ostream& err) 
   out << "results in " << run.report.folder << ":";
   for (const std::string& f : run.report.files) out << " " << f;
   out << "\n";
-  for (const std::string& note : run.report.notes) {
-    if (!args.verbosity.quiet || note.rfind("gnuplot", 0) == 0) err << note << "\n";
+  if (!args.verbosity.quiet) {
+    for (const std::string& note : run.report.notes) err << note << "\n";
   }
+  for (const std::string& warning : run.report.warnings) err << warning << "\n";
   return run.code;
 }
 

@@ -16,26 +16,50 @@ constexpr double kTitleHeight = 36, kLegendHeight = 30;
 constexpr const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e",
                                     "#9467bd", "#8c564b", "#e377c2", "#7f7f7f"};
 constexpr int kNumColours = sizeof(kColours) / sizeof(kColours[0]);
+// Beyond this magnitude a value is drawn as a gap: axis arithmetic on it would overflow.
+constexpr double kLargest = 1e300;
+constexpr int kMaxTicks = 100;
 
+bool drawable(double v) {
+  return std::isfinite(v) && std::abs(v) <= kLargest;
+}
+
+// The length of the UTF-8 sequence that starts at s[i], or 0 when the bytes there are not one.
+int utf8_length(const std::string& s, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+  const unsigned char c = byte(i);
+  const int n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+  if (n == 0 || i + static_cast<std::size_t>(n) > s.size()) return 0;
+  for (int k = 1; k < n; ++k) {
+    if ((byte(i + static_cast<std::size_t>(k)) >> 6) != 0x2) return 0;
+  }
+  return n;
+}
+
+// Text as XML character data: markup characters escaped, control characters (which XML 1.0 does
+// not allow) and bytes that are not UTF-8 replaced by U+FFFD.
 std::string escaped(const std::string& s) {
   std::string r;
-  for (const char c : s) {
-    switch (c) {
-      case '&':
-        r += "&amp;";
-        break;
-      case '<':
-        r += "&lt;";
-        break;
-      case '>':
-        r += "&gt;";
-        break;
-      case '"':
-        r += "&quot;";
-        break;
-      default:
-        r += c;
+  for (std::size_t i = 0; i < s.size();) {
+    const char c = s[i];
+    const int n = utf8_length(s, i);
+    if (n == 0 || (n == 1 && static_cast<unsigned char>(c) < 0x20 && c != '\t')) {
+      r += "\xEF\xBF\xBD";
+      i += n == 0 ? 1 : static_cast<std::size_t>(n);
+      continue;
     }
+    if (c == '&') {
+      r += "&amp;";
+    } else if (c == '<') {
+      r += "&lt;";
+    } else if (c == '>') {
+      r += "&gt;";
+    } else if (c == '"') {
+      r += "&quot;";
+    } else {
+      r.append(s, i, static_cast<std::size_t>(n));
+    }
+    i += static_cast<std::size_t>(n);
   }
   return r;
 }
@@ -105,7 +129,7 @@ void draw_panel(std::string& out, const SvgPanel& panel, const std::string& x_la
   double xlo = inf, xhi = -inf, ylo = inf, yhi = -inf;
   for (const SvgCurve& c : panel.curves) {
     for (std::size_t i = 0; i < c.x.size() && i < c.y.size(); ++i) {
-      if (!std::isfinite(c.x[i]) || !std::isfinite(c.y[i])) continue;
+      if (!drawable(c.x[i]) || !drawable(c.y[i])) continue;
       xlo = std::min(xlo, c.x[i]);
       xhi = std::max(xhi, c.x[i]);
       ylo = std::min(ylo, c.y[i]);
@@ -144,9 +168,11 @@ void draw_panel(std::string& out, const SvgPanel& panel, const std::string& x_la
         at == labels.end() ? static_cast<int>(c) : static_cast<int>(at - labels.begin());
     const int n = static_cast<int>(std::min(curve.x.size(), curve.y.size()));
     std::vector<double> px(n), py(n);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
     for (int i = 0; i < n; ++i) {
-      px[i] = sx(curve.x[i]);
-      py[i] = sy(curve.y[i]);
+      const bool ok = drawable(curve.x[i]) && drawable(curve.y[i]);
+      px[i] = ok ? sx(curve.x[i]) : nan;
+      py[i] = ok ? sy(curve.y[i]) : nan;
     }
     std::string d;
     for (int i = 0; i < n;) {
@@ -174,13 +200,14 @@ void draw_panel(std::string& out, const SvgPanel& panel, const std::string& x_la
 
 SvgAxis nice_axis(double lo, double hi, int target, bool widen) {
   SvgAxis axis;
-  if (!std::isfinite(lo) || !std::isfinite(hi)) {
+  if (!drawable(lo) || !drawable(hi)) {
     axis.ticks = {0.0, 0.5, 1.0};
     return axis;
   }
   if (lo > hi) std::swap(lo, hi);
-  if (hi - lo <= 1e-12 * std::max(std::abs(lo), std::abs(hi))) {
-    const double pad = lo == 0.0 ? 1.0 : 0.01 * std::abs(lo);
+  // An empty range (or one too narrow for doubles to divide) is widened around its value.
+  if (hi - lo <= std::max(1e-12 * std::max(std::abs(lo), std::abs(hi)), 1e-290)) {
+    const double pad = std::abs(lo) > 1e-280 ? 0.01 * std::abs(lo) : 1.0;
     lo -= pad;
     hi += pad;
   }
@@ -193,18 +220,17 @@ SvgAxis nice_axis(double lo, double hi, int target, bool widen) {
       break;
     }
   }
+  axis.lo = lo;
+  axis.hi = hi;
   if (widen) {
     // Data a millionth of a step beyond a tick (a bound met to the solver's tolerance) does
     // not add a tick.
-    const double first = std::floor(lo / step + 1e-6), last = std::ceil(hi / step - 1e-6);
-    axis.lo = first * step;
-    axis.hi = last * step;
-  } else {
-    axis.lo = lo;
-    axis.hi = hi;
+    axis.lo = std::floor(lo / step + 1e-6) * step;
+    axis.hi = std::ceil(hi / step - 1e-6) * step;
   }
-  const double first = std::ceil(axis.lo / step - 1e-6), last = std::floor(axis.hi / step + 1e-6);
-  for (double k = first; k <= last + 0.5; k += 1.0) axis.ticks.push_back(k * step);
+  const double first = std::ceil(axis.lo / step - 1e-6);
+  const int count = static_cast<int>(std::floor(axis.hi / step + 1e-6) - first) + 1;
+  for (int k = 0; k < std::min(count, kMaxTicks); ++k) axis.ticks.push_back((first + k) * step);
   return axis;
 }
 
@@ -213,16 +239,41 @@ std::string svg_figure(const std::string& title, const std::string& x_label,
   const int n = std::max<int>(1, static_cast<int>(panels.size()));
   const int cols = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
   const int rows = (n + cols - 1) / cols;
+  // Colours follow the order in which the names first appear, so a phase keeps its colour in
+  // every figure; the legend lists the names that have something drawn.
   std::vector<std::string> labels;
+  std::vector<char> shown;
   for (const SvgPanel& p : panels) {
     for (const SvgCurve& c : p.curves) {
-      if (!c.label.empty() && std::find(labels.begin(), labels.end(), c.label) == labels.end()) {
+      if (c.label.empty()) continue;
+      auto at = std::find(labels.begin(), labels.end(), c.label);
+      if (at == labels.end()) {
         labels.push_back(c.label);
+        shown.push_back(0);
+        at = labels.end() - 1;
+      }
+      for (std::size_t i = 0; i < c.x.size() && i < c.y.size(); ++i) {
+        if (drawable(c.x[i]) && drawable(c.y[i])) shown[at - labels.begin()] = 1;
       }
     }
   }
   const double width = cols * kPanelWidth;
-  const double height = kTitleHeight + rows * kPanelHeight + (labels.empty() ? 0 : kLegendHeight);
+  // Legend entries (a line and the name, about 7 px a character) in rows that fit the width.
+  std::vector<std::vector<int>> legend_rows;
+  std::vector<double> row_widths;
+  for (std::size_t k = 0; k < labels.size(); ++k) {
+    if (!shown[k]) continue;
+    const double w = 36 + 7.0 * static_cast<double>(labels[k].size()) + 24;
+    if (legend_rows.empty() || row_widths.back() + w > width - 20) {
+      legend_rows.emplace_back();
+      row_widths.push_back(0);
+    }
+    legend_rows.back().push_back(static_cast<int>(k));
+    row_widths.back() += w;
+  }
+  const double legend_height =
+      legend_rows.empty() ? 0 : kLegendHeight + 20.0 * static_cast<double>(legend_rows.size() - 1);
+  const double height = kTitleHeight + rows * kPanelHeight + legend_height;
   std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   out += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + fixed(width) + "\" height=\"" +
          fixed(height) + "\" viewBox=\"0 0 " + fixed(width) + " " + fixed(height) +
@@ -233,14 +284,14 @@ std::string svg_figure(const std::string& title, const std::string& x_label,
     draw_panel(out, panels[i], x_label, (i % cols) * kPanelWidth,
                kTitleHeight + (i / cols) * kPanelHeight, labels);
   }
-  if (!labels.empty()) {
-    const double y = kTitleHeight + rows * kPanelHeight + kLegendHeight / 2;
-    const double entry = 150;
-    double x = width / 2 - entry * static_cast<double>(labels.size()) / 2;
-    for (std::size_t k = 0; k < labels.size(); ++k, x += entry) {
+  for (std::size_t r = 0; r < legend_rows.size(); ++r) {
+    const double y = kTitleHeight + rows * kPanelHeight + kLegendHeight / 2 + 20.0 * r;
+    double x = std::max(10.0, (width - row_widths[r]) / 2);
+    for (const int k : legend_rows[r]) {
       out += "<path d=\"M" + fixed(x) + " " + fixed(y) + "H" + fixed(x + 30) + "\" stroke=\"" +
              kColours[k % kNumColours] + "\" stroke-width=\"2\"/>\n";
-      text(out, x + 36, y + 4, "start", labels[k]);
+      text(out, x + 36, y + 4, "start", labels[static_cast<std::size_t>(k)]);
+      x += 36 + 7.0 * static_cast<double>(labels[static_cast<std::size_t>(k)].size()) + 24;
     }
   }
   out += "</svg>\n";

@@ -3,8 +3,10 @@
 // curves are named. No external program: a figure of a few thousand points takes about a
 // millisecond, so the results of every solve and every member of a sweep get their plots.
 //
-// Non-finite values break a curve; a curve with more points than the panel has pixels keeps each
-// pixel column's first, lowest, highest and last point (the drawing is the same, the file small).
+// Non-finite values (and magnitudes beyond 1e300) break a curve; a curve with more than four
+// points per pixel column of its panel keeps each column's first, lowest, highest and last point
+// (the drawing is the same, the file small). Text is escaped for XML, control characters and
+// bytes that are not UTF-8 replaced.
 #pragma once
 
 #include <string>

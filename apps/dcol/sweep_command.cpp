@@ -135,6 +135,10 @@ void run_members(const SolveArgs& args, const io::ProblemFile& file, int first, 
     if (progress_stream == nullptr) return;
     for (const std::string& note : notes) *progress_stream << "note: " << note << "\n";
   };
+  // Plots not made are reported even when quiet.
+  auto print_warnings = [&](const std::vector<std::string>& warnings) {
+    for (const std::string& w : warnings) err << "note: " << w << "\n";
+  };
   for (int k = first; k <= last; ++k) {
     const auto t0 = Clock::now();
     const double value = sweep.values[static_cast<std::size_t>(k - 1)];
@@ -235,11 +239,12 @@ void run_members(const SolveArgs& args, const io::ProblemFile& file, int first, 
       }
     }
     print_notes(run.report.notes);
+    print_warnings(run.report.warnings);
   }
   std::vector<std::string> late;
   for (const PlotQueue::Failure& f : plots.finish_all())
     late.push_back(f.folder + ": " + f.message);
-  print_notes(late);
+  print_warnings(late);
 }
 
 std::string tail_of(const std::string& path, int lines) {

@@ -116,7 +116,7 @@ const std::vector<std::string> kBoundsKeys = {"states", "controls", "initial", "
 const std::vector<std::string> kConstraintKeys = {"name", "expression", "lower", "upper", "equals"};
 const std::vector<std::string> kLinkageKeys = {"between", "continuity", "constraints"};
 const std::vector<std::string> kGridKeys = {"scheme", "intervals", "nodes"};
-const std::vector<std::string> kGuessKeys = {"from", "phases"};
+const std::vector<std::string> kGuessKeys = {"from", "multipliers", "phases"};
 const std::vector<std::string> kPhaseGuessKeys = {"time", "states", "controls"};
 const std::vector<std::string> kSolverKeys = {
     "tolerance", "constraint_tolerance", "max_iterations", "max_cpu_seconds",
@@ -1445,11 +1445,16 @@ class Parser {
                          std::to_string(ph.num_controls()));
         }
       }
+      if (n["multipliers"] && !boolean(n["multipliers"], "'multipliers' of 'guess'")) {
+        // The values alone: without costates the start carries no multipliers.
+        for (auto& ph : s.phases) ph.costates.resize(0, 0);
+      }
       file_.start = std::move(s);
       file_.start_path = p;
       file_.key_locations["guess.from"] = location(from);
       return;
     }
+    if (n["multipliers"]) fail(n["multipliers"], "'multipliers' of 'guess' needs 'from'");
     if (!n["phases"]) fail(n, "'guess' needs 'from' (a result file) or 'phases' (points)");
     std::vector<std::string> names;
     for (int i = 0; i < file_.problem.num_phases(); ++i) {

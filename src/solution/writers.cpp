@@ -148,6 +148,13 @@ std::vector<std::string> names(const std::string& path, const YAML::Node& n) {
   return v;
 }
 
+// A vector of multipliers: NaN (null) would start the solver from garbage.
+VectorXd finite(const std::string& path, const YAML::Node& n, const char* key) {
+  const VectorXd v = vector(path, n);
+  if (!v.allFinite()) fail(path, n, std::string(key) + ": multipliers must be finite");
+  return v;
+}
+
 // The multiplier estimates of a phase, each with the shape write_json gave it. Rows of a matrix
 // without columns are written as empty arrays, so a matrix may have no rows at all.
 void read_multipliers(const std::string& path, const YAML::Node& m, PhaseTrajectory& p) {
@@ -161,6 +168,7 @@ void read_multipliers(const std::string& path, const YAML::Node& m, PhaseTraject
     if (a.cols() != cols) {
       fail(path, n, std::string(key) + ": expected " + std::to_string(cols) + " columns");
     }
+    if (!a.allFinite()) fail(path, n, std::string(key) + ": multipliers must be finite");
     return a;
   };
   p.costates = shaped("costates", nx, nodes);
@@ -177,7 +185,7 @@ void read_multipliers(const std::string& path, const YAML::Node& m, PhaseTraject
   if (!interpolation.IsSequence() || interpolation.size() > 0) {
     p.interpolation_density = shaped("interpolation", nx, nodes - 1);
   }
-  p.boundary_multipliers = vector(path, need(path, m, "boundary"));
+  p.boundary_multipliers = finite(path, need(path, m, "boundary"), "boundary");
 }
 
 }  // namespace
@@ -237,18 +245,20 @@ Solution read_json(const std::string& path) {
     s.phases.push_back(std::move(p));
   }
   if (const YAML::Node m = root["multipliers"]; m.IsDefined()) {
-    s.linkage_multipliers = vector(path, need(path, m, "linkage"));
+    s.linkage_multipliers = finite(path, need(path, m, "linkage"), "linkage");
     const YAML::Node times = need(path, m, "time_bounds");
     if (!times.IsSequence() || times.size() != s.phases.size()) {
       fail(path, times, "expected one array of 4 time-bound multipliers per phase");
     }
     for (const auto& t : times) {
-      const VectorXd z = vector(path, t);
+      const VectorXd z = finite(path, t, "time_bounds");
       if (z.size() != 4) fail(path, t, "expected 4 time-bound multipliers");
       s.time_bound_multipliers.emplace_back(z);
     }
-    s.parameter_lower_multipliers = vector(path, need(path, m, "parameter_lower"));
-    s.parameter_upper_multipliers = vector(path, need(path, m, "parameter_upper"));
+    s.parameter_lower_multipliers =
+        finite(path, need(path, m, "parameter_lower"), "parameter_lower");
+    s.parameter_upper_multipliers =
+        finite(path, need(path, m, "parameter_upper"), "parameter_upper");
     if (s.parameter_lower_multipliers.size() != s.parameters.size() ||
         s.parameter_upper_multipliers.size() != s.parameters.size()) {
       fail(path, m, "parameter multipliers need one entry per parameter");

@@ -755,6 +755,17 @@ TEST(CliSweep, PlotsInTheBackgroundAreAllWrittenOrReported) {
       EXPECT_GT(fs::file_size(f), 0u) << f;
     }
   }
+  // The family's own figure: objective, iterations and time against the argument, a dot per
+  // member.
+  const std::string summary = read_text(dir + "/out/summary.svg");
+  EXPECT_THAT(summary, HasSubstr(">p: sweep over xf</text>"));
+  std::size_t dots = 0;
+  for (std::size_t at = summary.find("r=\"2.5\""); at != std::string::npos;
+       at = summary.find("r=\"2.5\"", at + 1)) {
+    ++dots;
+  }
+  EXPECT_EQ(dots, 3u * 5u);
+  EXPECT_THAT(r.out, HasSubstr("summary.csv summary.json summary.svg and 5 member folders"));
   // The format reaches the processes of -j too.
   dcol::cli::set_executable_path(kBinary);
   const CliRun jobs =
@@ -786,6 +797,7 @@ TEST(CliSweep, ExitCodeOneUnlessEveryMemberSolves) {
   EXPECT_EQ(r.code, 1);
   EXPECT_THAT(r.out, HasSubstr("0 of 2 members solved"));
   EXPECT_THAT(read_text(dir + "/out/summary.csv"), HasSubstr(",maximum iterations reached,"));
+  EXPECT_FALSE(fs::exists(dir + "/out/summary.svg"));  // --no-plots
   // Writes NAME.yaml and solves it into NAME/, progress on (so that stages would show).
   const auto solve_file = [&](const std::string& name, const std::string& text,
                               const std::vector<std::string>& options = {}) {

@@ -110,6 +110,15 @@ TEST(SvgFigure, NonFiniteValuesBreakTheCurve) {
   EXPECT_THAT(none, HasSubstr("no finite values"));
 }
 
+TEST(SvgFigure, MarkersDotEveryDrawnPoint) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  SvgCurve c{"", {1, 2, 3, 4}, {5, nan, 7, 8}};
+  c.markers = true;
+  const std::string svg = svg_figure("members", "q", {{"J", {c}}});
+  EXPECT_EQ(count(svg, "<circle"), 3);
+  EXPECT_EQ(count(svg, ">q</text>"), 1);  // the x label
+}
+
 TEST(SvgFigure, HugeValuesAreGaps) {
   const std::string svg = svg_figure("big", "t", {{"y", {{"", {0, 1, 2}, {0, 1.7e308, 1}}}}});
   EXPECT_EQ(count(svg, "<circle"), 2);  // the two finite points, apart

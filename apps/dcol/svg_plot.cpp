@@ -184,7 +184,7 @@ void draw_panel(std::string& out, const SvgPanel& panel, const std::string& x_la
         d += (k == 0 ? "M" : "L") + fixed(px[keep[k]]) + " " + fixed(py[keep[k]]);
       }
       // A single point would draw nothing as a path: a dot instead.
-      if (keep.size() == 1) {
+      if (keep.size() == 1 && !curve.markers) {
         out += "<circle cx=\"" + fixed(px[keep[0]]) + "\" cy=\"" + fixed(py[keep[0]]) +
                "\" r=\"2\" fill=\"" + kColours[colour % kNumColours] + "\"/>\n";
       }
@@ -192,6 +192,11 @@ void draw_panel(std::string& out, const SvgPanel& panel, const std::string& x_la
     if (!d.empty()) {
       out += "<path d=\"" + d + "\" stroke=\"" + kColours[colour % kNumColours] +
              "\" stroke-width=\"1.5\" fill=\"none\" stroke-linejoin=\"round\"/>\n";
+    }
+    for (int i = 0; curve.markers && i < n; ++i) {
+      if (!std::isfinite(px[i]) || !std::isfinite(py[i])) continue;
+      out += "<circle cx=\"" + fixed(px[i]) + "\" cy=\"" + fixed(py[i]) + "\" r=\"2.5\" fill=\"" +
+             kColours[colour % kNumColours] + "\"/>\n";
     }
   }
 }

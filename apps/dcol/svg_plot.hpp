@@ -17,6 +17,7 @@ namespace dcol::cli {
 struct SvgCurve {
   std::string label;  // shown in the legend; unlabelled curves have no legend
   std::vector<double> x, y;
+  bool markers = false;  // a dot at every point as well (a few points, such as a sweep's members)
 };
 
 struct SvgPanel {

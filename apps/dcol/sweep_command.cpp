@@ -28,6 +28,7 @@
 #include "dcol/io/json_writer.hpp"
 #include "output.hpp"
 #include "route.hpp"
+#include "svg_plot.hpp"
 
 extern char** environ;
 
@@ -368,6 +369,31 @@ int run_chunks(const SolveArgs& args, int first, int last, int jobs, const std::
   return result;
 }
 
+// summary.svg: the members' objectives, iterations and times against the argument (members that
+// did not solve are gaps in the objective). False, with a note, when it cannot be written.
+bool write_summary_figure(const std::string& folder, const io::ProblemFile& file,
+                          const std::vector<Row>& rows, std::ostream& err) {
+  SvgCurve objective, iterations, seconds;
+  objective.markers = iterations.markers = seconds.markers = true;
+  for (const Row& r : rows) {
+    objective.x.push_back(r.value);
+    objective.y.push_back(r.succeeded ? r.objective : std::nan(""));
+    iterations.x.push_back(r.value);
+    iterations.y.push_back(r.iterations);
+    seconds.x.push_back(r.value);
+    seconds.y.push_back(r.seconds);
+  }
+  const std::string path = (fs::path(folder) / "summary.svg").string();
+  std::ofstream svg(path, std::ios::binary);
+  svg << svg_figure(file.name + ": sweep over " + file.sweep->argument, file.sweep->argument,
+                    {{"objective (members solved)", {objective}},
+                     {"iterations", {iterations}},
+                     {"wall seconds", {seconds}}});
+  svg.close();
+  if (!svg) err << "note: cannot write the plot '" << path << "'\n";
+  return static_cast<bool>(svg);
+}
+
 void write_summary_files(const std::string& folder, const io::ProblemFile& file,
                          const std::vector<Row>& rows, int processes, double total_seconds,
                          int solved, int code) {
@@ -504,8 +530,9 @@ int sweep_command(const SolveArgs& args, const io::ProblemFile& file, std::ostre
       << (jobs == 1 ? " process" : " processes") << "\n";
   if (whole) {
     write_summary_files(folder, file, rows, jobs, total, solved, code);
-    out << "results in " << folder << ": summary.csv summary.json and " << rows.size()
-        << " member folders\n";
+    const bool figure = !args.no_plots && write_summary_figure(folder, file, rows, err);
+    out << "results in " << folder << ": summary.csv summary.json" << (figure ? " summary.svg" : "")
+        << " and " << rows.size() << " member folders\n";
   } else {
     out << "results in " << folder << ": " << rows.size() << " member folders\n";
   }

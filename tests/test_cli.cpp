@@ -354,6 +354,19 @@ TEST(CliSolve, AResultsMultipliersWarmStartUnlessSwitchedOff) {
   const CliRun bad = run({"solve", dir + "/dual.yaml", "-q", "--no-plots"});
   EXPECT_EQ(bad.code, 2);
   EXPECT_THAT(bad.err, HasSubstr("costates: multipliers must be finite"));
+  // The values alone do not read the multipliers: the same file still starts a solve.
+  const CliRun values =
+      run({"solve", dir + "/values.yaml", "-o", dir + "/values", "-q", "--no-plots"});
+  EXPECT_EQ(values.code, 0) << values.err;
+  const YAML::Node input = YAML::LoadFile(dir + "/values/result.json")["input"];
+  EXPECT_FALSE(input["guess_multipliers"].as<bool>());
+  // A null among the values is an error too.
+  const std::size_t states = json.find("\"states\": [");
+  const std::size_t value = json.find_first_of("-0123456789", states + 11);
+  json.replace(value, json.find_first_of(",]", value) - value, "null");
+  write_text(dir + "/coarse/result.json", json);
+  EXPECT_THAT(run({"solve", dir + "/values.yaml", "-q", "--no-plots"}).err,
+              HasSubstr("states: values must be finite"));
   write_text(dir + "/stray.yaml", "model: two_phase_min_time\nguess: {multipliers: false}\n");
   EXPECT_THAT(run({"solve", dir + "/stray.yaml", "-q"}).err,
               HasSubstr("'multipliers' of 'guess' needs 'from'"));
@@ -782,8 +795,16 @@ TEST(CliSweep, PlotsInTheBackgroundAreAllWrittenOrReported) {
       run({"solve", dir + "/p.yaml", "-o", dir + "/bad", "--threads", "2", "--plot-format", "png"});
   EXPECT_EQ(bad.code, 0) << bad.err;
   for (const std::string member : {"member_1_0.5", "member_3_1.5", "member_5_2.5"}) {
-    EXPECT_THAT(bad.err,
-                HasSubstr("note: " + dir + "/bad/" + member + ": gnuplot failed (exit status 3)"));
+    EXPECT_THAT(bad.err, HasSubstr("warning: " + dir + "/bad/" + member +
+                                   ": gnuplot failed (exit status 3)"));
+  }
+  // Quiet and in two processes: the chunks' warnings still reach the parent's stderr.
+  const CliRun quiet = run(
+      {"solve", dir + "/p.yaml", "-o", dir + "/quiet", "-j", "2", "-q", "--plot-format", "png"});
+  EXPECT_EQ(quiet.code, 0) << quiet.err;
+  for (const std::string member : {"member_1_0.5", "member_5_2.5"}) {
+    EXPECT_THAT(quiet.err, HasSubstr("warning: " + dir + "/quiet/" + member +
+                                     ": gnuplot failed (exit status 3)"));
   }
 }
 
@@ -798,6 +819,11 @@ TEST(CliSweep, ExitCodeOneUnlessEveryMemberSolves) {
   EXPECT_THAT(r.out, HasSubstr("0 of 2 members solved"));
   EXPECT_THAT(read_text(dir + "/out/summary.csv"), HasSubstr(",maximum iterations reached,"));
   EXPECT_FALSE(fs::exists(dir + "/out/summary.svg"));  // --no-plots
+  write_text(dir + "/quiet.yaml",
+             "model: brachistochrone\ngrid: {intervals: 20}\noutput: {plots: false}\n"
+             "sweep: {argument: xf, values: [1, 2]}\n");
+  ASSERT_EQ(run({"solve", dir + "/quiet.yaml", "-o", dir + "/quiet", "-q"}).code, 0);
+  EXPECT_FALSE(fs::exists(dir + "/quiet/summary.svg"));
   // Writes NAME.yaml and solves it into NAME/, progress on (so that stages would show).
   const auto solve_file = [&](const std::string& name, const std::string& text,
                               const std::vector<std::string>& options = {}) {
@@ -1054,6 +1080,10 @@ TEST(CliPlot, RemakesThePlotsOfAResult) {
   const CliRun windows = run({"plot", damaged});
   EXPECT_EQ(windows.code, 0) << windows.err;
   EXPECT_EQ(read_text(damaged + "/states.svg"), read_text(dir + "/states.svg"));
+  // gnuplot reads the file itself: such a table is refused for PNG, with the row.
+  const CliRun windows_png = run({"plot", damaged, "--plot-format", "png"});
+  EXPECT_EQ(windows_png.code, 1);
+  EXPECT_THAT(windows_png.err, HasSubstr("trajectory.csv:2: spaces or a carriage return"));
 }
 
 TEST(CliSimulate, FollowsTheCollocatedStates) {

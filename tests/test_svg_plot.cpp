@@ -160,6 +160,14 @@ TEST(SvgFigure, ControlCharactersAndBrokenUtf8AreReplaced) {
   const std::string svg = svg_figure("acc\x01\xff \xce\x94t", "t", {{"x", {{"", {0, 1}, {0, 1}}}}});
   EXPECT_THAT(svg, HasSubstr(">acc\xef\xbf\xbd\xef\xbf\xbd \xce\x94t</text>"));
   EXPECT_THAT(svg, Not(HasSubstr("\x01")));
+  // Overlong forms, surrogates, U+FFFF and bytes beyond U+10FFFF are not characters either; a
+  // four-byte character is.
+  for (const char* bad : {"\xc0\xaf", "\xed\xa0\x80", "\xef\xbf\xbf", "\xf5\x80\x80\x80"}) {
+    const std::string t = svg_figure(std::string("a") + bad + "b", "t", {});
+    EXPECT_THAT(t, Not(HasSubstr(bad))) << bad;
+    EXPECT_THAT(t, HasSubstr(">a\xef\xbf\xbd")) << bad;
+  }
+  EXPECT_THAT(svg_figure("\xf0\x9f\x9a\x80", "t", {}), HasSubstr(">\xf0\x9f\x9a\x80</text>"));
 }
 
 TEST(SvgFigure, TheLegendFitsTheFigureAndListsWhatIsDrawn) {

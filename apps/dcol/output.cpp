@@ -257,7 +257,10 @@ OutputReport write_outputs(const io::ProblemFile& file, const solution::Solution
     w.field("model", builtin.empty() ? std::string("expressions") : builtin);
     w.field("hash_algorithm", io::kHashAlgorithm);
     w.field("hash", file.hash);
-    if (!file.start_path.empty()) w.field("guess_from", file.start_path);
+    if (!file.start_path.empty()) {
+      w.field("guess_from", file.start_path);
+      w.field("guess_multipliers", file.start_multipliers);
+    }
     w.end_object();
   });
   result.add_section("exit_code", [&](io::JsonWriter& w) { w.value(request.exit_code); });

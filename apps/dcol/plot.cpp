@@ -111,6 +111,7 @@ struct Table {
   std::vector<std::string> phases;  // in order of appearance
   std::vector<int> phase_of_row;
   std::vector<std::vector<double>> columns;  // columns[0] unused (the phase names)
+  long first_untidy_row = 0;  // the first row with spaces or a carriage return around a cell
 };
 
 std::string trimmed(const std::string& s) {
@@ -140,7 +141,11 @@ bool read_table(const std::string& path, Table& t, std::string& message) {
                 " cells where the header has " + std::to_string(t.header.size());
       return false;
     }
-    for (std::string& c : cells) c = trimmed(c);
+    for (std::string& c : cells) {
+      std::string tidy = trimmed(c);
+      if (tidy != c && t.first_untidy_row == 0) t.first_untidy_row = row;
+      c = std::move(tidy);
+    }
     const auto at = std::find(t.phases.begin(), t.phases.end(), cells[0]);
     t.phase_of_row.push_back(static_cast<int>(at - t.phases.begin()));
     if (at == t.phases.end()) t.phases.push_back(cells[0]);
@@ -228,6 +233,13 @@ PendingPlots start_plots(const PlotRequest& request) {
   if (!read_table(request.csv, table, outcome.message)) return pending;
   if (request.format == PlotFormat::kSvg) {
     write_svg_plots(request, table, folder, outcome);
+    return pending;
+  }
+  // gnuplot reads the file itself and would not match padded phase names.
+  if (table.first_untidy_row > 0) {
+    outcome.message = request.csv + ":" + std::to_string(table.first_untidy_row) +
+                      ": spaces or a carriage return around a cell, which gnuplot does not " +
+                      "read as dcol writes the table; use the SVG plots or rewrite the table";
     return pending;
   }
   const char* env = std::getenv("DCOL_GNUPLOT");

@@ -91,7 +91,7 @@ RouteOutcome run_route(const io::ProblemFile& file, const solution::Solution* st
     out.start = "a neighbour's solution";  // a sweep's caller names a secant start
   } else if (file.start) {
     previous = &*file.start;
-    out.start = "the result " + file.start_path;
+    out.start = "the result " + file.start_path + (file.start_multipliers ? "" : " (values only)");
   } else {
     out.start = file.seed ? "the model's seeder" : "the problem's guess";
   }

@@ -72,7 +72,10 @@ void describe(const io::ProblemFile& file, std::ostream& err) {
     }
     describe_stage(stage, err);
   }
-  if (!file.start_path.empty()) err << "  guess: from " << file.start_path << "\n";
+  if (!file.start_path.empty()) {
+    err << "  guess: from " << file.start_path << (file.start_multipliers ? "" : " (values only)")
+        << "\n";
+  }
   if (file.seed) err << "  guess: from the seeder of model " << file.stages.front().builtin << "\n";
 }
 

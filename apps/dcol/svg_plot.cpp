@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 
@@ -24,28 +25,53 @@ bool drawable(double v) {
   return std::isfinite(v) && std::abs(v) <= kLargest;
 }
 
-// The length of the UTF-8 sequence that starts at s[i], or 0 when the bytes there are not one.
-int utf8_length(const std::string& s, std::size_t i) {
+// The length of the UTF-8 sequence that starts at s[i] when it encodes a character XML allows,
+// else 0: overlong forms, surrogates, code points above U+10FFFF, U+FFFE and U+FFFF and the
+// control characters other than tab, newline and carriage return are refused.
+int xml_char_length(const std::string& s, std::size_t i) {
   const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
   const unsigned char c = byte(i);
-  const int n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
-  if (n == 0 || i + static_cast<std::size_t>(n) > s.size()) return 0;
+  int n = 0;
+  std::uint32_t cp = 0;
+  if (c < 0x80) {
+    n = 1;
+    cp = c;
+  } else if ((c >> 5) == 0x6) {
+    n = 2;
+    cp = c & 0x1Fu;
+  } else if ((c >> 4) == 0xE) {
+    n = 3;
+    cp = c & 0x0Fu;
+  } else if ((c >> 3) == 0x1E) {
+    n = 4;
+    cp = c & 0x07u;
+  } else {
+    return 0;
+  }
+  if (i + static_cast<std::size_t>(n) > s.size()) return 0;
   for (int k = 1; k < n; ++k) {
-    if ((byte(i + static_cast<std::size_t>(k)) >> 6) != 0x2) return 0;
+    const unsigned char b = byte(i + static_cast<std::size_t>(k));
+    if ((b >> 6) != 0x2) return 0;
+    cp = (cp << 6) | (b & 0x3Fu);
+  }
+  constexpr std::uint32_t kSmallest[] = {0, 0, 0x80, 0x800, 0x10000};
+  if (cp < kSmallest[n] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF) || cp == 0xFFFE ||
+      cp == 0xFFFF || (cp < 0x20 && cp != '\t' && cp != '\n' && cp != '\r')) {
+    return 0;
   }
   return n;
 }
 
-// Text as XML character data: markup characters escaped, control characters (which XML 1.0 does
-// not allow) and bytes that are not UTF-8 replaced by U+FFFD.
+// Text as XML character data on one line: markup characters escaped; line breaks, characters XML
+// does not allow and bytes that are not UTF-8 replaced by U+FFFD, one per byte.
 std::string escaped(const std::string& s) {
   std::string r;
   for (std::size_t i = 0; i < s.size();) {
     const char c = s[i];
-    const int n = utf8_length(s, i);
-    if (n == 0 || (n == 1 && static_cast<unsigned char>(c) < 0x20 && c != '\t')) {
+    const int n = xml_char_length(s, i);
+    if (n == 0 || c == '\n' || c == '\r') {
       r += "\xEF\xBF\xBD";
-      i += n == 0 ? 1 : static_cast<std::size_t>(n);
+      i += 1;
       continue;
     }
     if (c == '&') {

@@ -118,6 +118,10 @@ void write_failure(const io::ProblemFile& file, const std::string& folder, const
   out << "\n";
 }
 
+// The prefix of a line on stderr that reports a plot not made; a sweep's parent repeats such
+// lines from its chunks' logs.
+constexpr const char* kWarning = "warning: ";
+
 // The members first..last in this process, each from its neighbours' solutions of the sweep's
 // from_stage (the first stage by default).
 void run_members(const SolveArgs& args, const io::ProblemFile& file, int first, int last,
@@ -136,9 +140,10 @@ void run_members(const SolveArgs& args, const io::ProblemFile& file, int first, 
     if (progress_stream == nullptr) return;
     for (const std::string& note : notes) *progress_stream << "note: " << note << "\n";
   };
-  // Plots not made are reported even when quiet.
+  // Plots not made are reported even when quiet (and, from a chunk's process, passed on by the
+  // parent: see kWarning).
   auto print_warnings = [&](const std::vector<std::string>& warnings) {
-    for (const std::string& w : warnings) err << "note: " << w << "\n";
+    for (const std::string& w : warnings) err << kWarning << w << "\n";
   };
   for (int k = first; k <= last; ++k) {
     const auto t0 = Clock::now();
@@ -362,6 +367,12 @@ int run_chunks(const SolveArgs& args, int first, int last, int jobs, const std::
         err << " after " << format_number(seconds_since(chunk.started), 3) << " s\n";
       }
       if (!ok) err << "  the end of " << chunk.log << ":\n" << tail_of(chunk.log, 8);
+      if (ok) {
+        std::ifstream log(chunk.log, std::ios::binary);
+        for (std::string line; std::getline(log, line);) {
+          if (line.rfind(kWarning, 0) == 0) err << line << "\n";
+        }
+      }
       if (chunk.code == kBadInput) result = kBadInput;
     }
     if (running > 0) std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -379,7 +390,7 @@ bool write_summary_figure(const std::string& folder, const io::ProblemFile& file
     objective.x.push_back(r.value);
     objective.y.push_back(r.succeeded ? r.objective : std::nan(""));
     iterations.x.push_back(r.value);
-    iterations.y.push_back(r.iterations);
+    iterations.y.push_back(r.status == "no result" ? std::nan("") : r.iterations);
     seconds.x.push_back(r.value);
     seconds.y.push_back(r.seconds);
   }
@@ -530,7 +541,11 @@ int sweep_command(const SolveArgs& args, const io::ProblemFile& file, std::ostre
       << (jobs == 1 ? " process" : " processes") << "\n";
   if (whole) {
     write_summary_files(folder, file, rows, jobs, total, solved, code);
-    const bool figure = !args.no_plots && write_summary_figure(folder, file, rows, err);
+    const io::OutputOptions& o = file.output;
+    const bool any_plot =
+        o.plot_states || o.plot_controls || o.plot_path || o.plot_costates || o.plot_hamiltonian;
+    const bool figure =
+        !args.no_plots && any_plot && write_summary_figure(folder, file, rows, err);
     out << "results in " << folder << ": summary.csv summary.json" << (figure ? " summary.svg" : "")
         << " and " << rows.size() << " member folders\n";
   } else {

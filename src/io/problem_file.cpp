@@ -1423,9 +1423,11 @@ class Parser {
                        "' is not a result file (result.json or the "
                        "folder holding it)");
       }
+      const bool multipliers =
+          !n["multipliers"] || boolean(n["multipliers"], "'multipliers' of 'guess'");
       solution::Solution s;
       try {
-        s = solution::read_json(p);
+        s = solution::read_json(p, multipliers);
       } catch (const InputError& e) {
         fail(from, std::string("cannot read the guess: ") + e.what());
       }
@@ -1445,12 +1447,9 @@ class Parser {
                          std::to_string(ph.num_controls()));
         }
       }
-      if (n["multipliers"] && !boolean(n["multipliers"], "'multipliers' of 'guess'")) {
-        // The values alone: without costates the start carries no multipliers.
-        for (auto& ph : s.phases) ph.costates.resize(0, 0);
-      }
       file_.start = std::move(s);
       file_.start_path = p;
+      file_.start_multipliers = multipliers;
       file_.key_locations["guess.from"] = location(from);
       return;
     }

@@ -148,6 +148,18 @@ std::vector<std::string> names(const std::string& path, const YAML::Node& n) {
   return v;
 }
 
+// Values a solve starts from (trajectories, parameters): NaN (null) would start it from garbage.
+VectorXd values(const std::string& path, const YAML::Node& n, const char* key) {
+  const VectorXd v = vector(path, n);
+  if (!v.allFinite()) fail(path, n, std::string(key) + ": values must be finite");
+  return v;
+}
+MatrixXd values(const std::string& path, const YAML::Node& n, Index rows, const char* key) {
+  const MatrixXd m = matrix(path, n, rows);
+  if (!m.allFinite()) fail(path, n, std::string(key) + ": values must be finite");
+  return m;
+}
+
 // A vector of multipliers: NaN (null) would start the solver from garbage.
 VectorXd finite(const std::string& path, const YAML::Node& n, const char* key) {
   const VectorXd v = vector(path, n);
@@ -190,7 +202,7 @@ void read_multipliers(const std::string& path, const YAML::Node& m, PhaseTraject
 
 }  // namespace
 
-Solution read_json(const std::string& path) {
+Solution read_json(const std::string& path, bool multipliers) {
   YAML::Node root = internal::load_yaml_file(path, "result file");
   if (!root.IsMap()) fail(path, root, "expected a JSON object");
   Solution s;
@@ -200,7 +212,7 @@ Solution read_json(const std::string& path) {
   s.status = need(path, root, "succeeded").as<bool>() ? nlp::SolveStatus::kSolved
                                                       : nlp::SolveStatus::kSolverError;
   s.parameter_names = names(path, need(path, root, "parameter_names"));
-  s.parameters = vector(path, need(path, root, "parameters"));
+  s.parameters = values(path, need(path, root, "parameters"), "parameters");
   const YAML::Node phases = need(path, root, "phases");
   if (!phases.IsSequence()) fail(path, phases, "expected an array of phases");
   for (const auto& ph : phases) {
@@ -208,18 +220,19 @@ Solution read_json(const std::string& path) {
     p.name = need(path, ph, "name").as<std::string>();
     try {
       p.scheme = transcription::parse_scheme(need(path, ph, "scheme").as<std::string>());
-      p.mesh = transcription::Mesh(vector(path, need(path, ph, "mesh")));
+      p.mesh = transcription::Mesh(values(path, need(path, ph, "mesh"), "mesh"));
     } catch (const InputError& e) {
       fail(path, ph, e.what());
     }
     p.t0 = number(path, need(path, ph, "t0"));
     p.tf = number(path, need(path, ph, "tf"));
+    if (!std::isfinite(p.t0) || !std::isfinite(p.tf)) fail(path, ph, "t0 and tf must be finite");
     p.state_names = names(path, need(path, ph, "state_names"));
     p.control_names = names(path, need(path, ph, "control_names"));
     const Index nx = static_cast<Index>(p.state_names.size());
     const Index nu = static_cast<Index>(p.control_names.size());
-    p.states = matrix(path, need(path, ph, "states"), nx);
-    p.controls = matrix(path, need(path, ph, "controls"), nu);
+    p.states = values(path, need(path, ph, "states"), nx, "states");
+    p.controls = values(path, need(path, ph, "controls"), nu, "controls");
     p.derivatives = matrix(path, need(path, ph, "derivatives"), nx);
     const Index nodes = p.mesh.nodes().size();
     if (p.states.cols() != nodes || p.derivatives.cols() != nodes ||
@@ -236,15 +249,17 @@ Solution read_json(const std::string& path) {
       }
     }
     if (p.scheme != transcription::Scheme::kTrapezoidal) {
-      p.mid_states = matrix(path, need(path, ph, "mid_states"), nx);
-      p.mid_controls =
-          nu > 0 ? matrix(path, need(path, ph, "mid_controls"), nu) : MatrixXd(0, nodes - 1);
+      p.mid_states = values(path, need(path, ph, "mid_states"), nx, "mid_states");
+      p.mid_controls = nu > 0 ? values(path, need(path, ph, "mid_controls"), nu, "mid_controls")
+                              : MatrixXd(0, nodes - 1);
     }
     // Optional: results of solves without multipliers, and older files.
-    if (const YAML::Node m = ph["multipliers"]; m.IsDefined()) read_multipliers(path, m, p);
+    if (const YAML::Node m = ph["multipliers"]; multipliers && m.IsDefined()) {
+      read_multipliers(path, m, p);
+    }
     s.phases.push_back(std::move(p));
   }
-  if (const YAML::Node m = root["multipliers"]; m.IsDefined()) {
+  if (const YAML::Node m = root["multipliers"]; multipliers && m.IsDefined()) {
     s.linkage_multipliers = finite(path, need(path, m, "linkage"), "linkage");
     const YAML::Node times = need(path, m, "time_bounds");
     if (!times.IsSequence() || times.size() != s.phases.size()) {

@@ -125,6 +125,7 @@ struct ProblemFile {
   int sweep_member = 0;                     // with `sweep`: the member the stages were built for
   std::optional<solution::Solution> start;  // from `guess: {from: ...}`, for the first stage
   std::string start_path;
+  bool start_multipliers = true;  // false: `guess: {multipliers: false}`, the values alone
   OutputOptions output;
   // The functions built from expressions, for explaining non-finite values.
   std::vector<ExpressionSource> expressions;

@@ -14,7 +14,9 @@ namespace dcol::solution {
 
 void write_csv(std::ostream& out, const PhaseTrajectory& phase, const VectorXd& times);
 void write_json(std::ostream& out, const Solution& solution);
-// Reads what write_json wrote; throws InputError naming the file and the field on malformed input.
-Solution read_json(const std::string& path);
+// Reads what write_json wrote; throws InputError naming the file and the field on malformed input
+// (a non-finite value among the trajectories, parameters or multipliers included). Without
+// `multipliers` the file's multipliers are not read: the solution starts a solve from its values.
+Solution read_json(const std::string& path, bool multipliers = true);
 
 }  // namespace dcol::solution

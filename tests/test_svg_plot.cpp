@@ -77,7 +77,7 @@ TEST(SvgAxis, ExtremeMagnitudesGiveFiniteAxes) {
     EXPECT_LE(a.lo, lo);
     EXPECT_GE(a.hi, hi);
     EXPECT_GE(a.ticks.size(), 2u);
-    EXPECT_LE(a.ticks.size(), 100u);
+    EXPECT_LE(a.ticks.size(), 12u);  // about the five asked for
   }
   // Beyond 1e300 a value is not drawn (its axis arithmetic would overflow).
   const SvgAxis beyond = nice_axis(0, 1.7e308);

@@ -303,10 +303,13 @@ void member_range(const std::string& v, SolveArgs& s) {
   s.last_member = static_cast<int>(last);
 }
 
+// The text of --plot-format, checked now so that a wrong one is a usage error.
 std::string plot_format_value(Arguments& args) {
   const std::string v = args.value();
-  if (v != "svg" && v != "png") {
-    throw UsageError("--plot-format: unknown format '" + v + "' (svg or png)");
+  try {
+    parse_plot_format(v, "--plot-format");
+  } catch (const InputError& e) {
+    throw UsageError(e.what());
   }
   return v;
 }

@@ -473,6 +473,11 @@ OutputReport write_outputs(const io::ProblemFile& file, const solution::Solution
   return report;
 }
 
+std::string secant_origin(const SweepMember& m) {
+  return "the secant through members " + std::to_string(m.secant_from) + " and " +
+         std::to_string(m.warm_start_from);
+}
+
 void write_warm_start_origin(io::JsonWriter& w, const SweepMember& m) {
   for (const auto& [key, from] :
        {std::pair{"warm_start_from", m.warm_start_from}, std::pair{"secant_from", m.secant_from}}) {

@@ -31,6 +31,8 @@ struct SweepMember {
 
 // The "warm_start_from" and "secant_from" fields of a member's sweep section (null for none).
 void write_warm_start_origin(io::JsonWriter& w, const SweepMember& m);
+// "the secant through members A and B" for a member started by the secant predictor.
+std::string secant_origin(const SweepMember& m);
 
 struct OutputRequest {
   std::string folder;

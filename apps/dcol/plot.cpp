@@ -219,7 +219,13 @@ void write_svg_plots(const PlotRequest& request, const Table& table, const fs::p
 PlotFormat parse_plot_format(const std::string& text, const std::string& where) {
   if (text == "svg") return PlotFormat::kSvg;
   if (text == "png") return PlotFormat::kPng;
-  throw InputError(where + ": unknown plot format '" + text + "' (svg or png)");
+  throw InputError(where + ": unknown format '" + text + "' (svg or png)");
+}
+
+PlotFormat chosen_plot_format(const std::optional<std::string>& given,
+                              const std::string& from_file) {
+  return given ? parse_plot_format(*given, "--plot-format")
+               : parse_plot_format(from_file, "output.plot_format");
 }
 
 PendingPlots start_plots(const PlotRequest& request) {

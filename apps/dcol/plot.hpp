@@ -8,6 +8,7 @@
 #pragma once
 
 #include <deque>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -17,6 +18,9 @@ namespace dcol::cli {
 enum class PlotFormat { kSvg, kPng };
 // "svg" or "png"; anything else throws InputError naming `where`.
 PlotFormat parse_plot_format(const std::string& text, const std::string& where);
+// The format a command line asks for (`given`), else the file's (already checked when parsed).
+PlotFormat chosen_plot_format(const std::optional<std::string>& given,
+                              const std::string& from_file);
 
 struct PlotRequest {
   PlotFormat format = PlotFormat::kSvg;

@@ -82,13 +82,13 @@ int stage_iterations(const StageResult& stage) {
 }
 
 RouteOutcome run_route(const io::ProblemFile& file, const solution::Solution* start,
-                       const Progress& progress) {
+                       const std::string& start_origin, const Progress& progress) {
   RouteOutcome out;
   const std::size_t n = file.stages.size();
   out.result.stages.reserve(n);  // `previous` points into it
   const solution::Solution* previous = start;
   if (previous != nullptr) {
-    out.start = "a neighbour's solution";  // a sweep's caller names a secant start
+    out.start = start_origin;
   } else if (file.start) {
     previous = &*file.start;
     out.start = "the result " + file.start_path + (file.start_multipliers ? "" : " (values only)");

@@ -47,8 +47,9 @@ void apply_seed(ocp::Problem& problem, const std::vector<ocp::Guess>& guesses);
 int stage_iterations(const StageResult& stage);
 
 // Runs the route of `file`; `start`, when given, starts the first stage instead of the file's
-// guess or seed. Throws InputError for options the solver rejects.
+// guess or seed, and `start_origin` says where it came from (RouteOutcome::start). Throws
+// InputError for options the solver rejects.
 RouteOutcome run_route(const io::ProblemFile& file, const solution::Solution* start,
-                       const Progress& progress);
+                       const std::string& start_origin, const Progress& progress);
 
 }  // namespace dcol::cli

@@ -82,8 +82,7 @@ int seed_command(const SeedArgs& args, std::ostream& out, std::ostream& err) {
   std::string plot_note;
   if (!args.no_plots) {
     PlotRequest plot;
-    plot.format =
-        parse_plot_format(args.plot_format.value_or(file.output.plot_format), "output.plot_format");
+    plot.format = chosen_plot_format(args.plot_format, file.output.plot_format);
     plot.folder = folder;
     plot.csv = csv;
     plot.title = file.name + " (seed)";

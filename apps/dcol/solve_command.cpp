@@ -84,14 +84,13 @@ void describe(const io::ProblemFile& file, std::ostream& err) {
 RouteRun solve_and_write(const io::ProblemFile& file, const solution::Solution* start,
                          const Progress& progress, OutputRequest request) {
   RouteRun run;
+  const std::string origin = request.member && request.member->secant_from > 0
+                                 ? secant_origin(*request.member)
+                                 : std::string("a neighbour's solution");
   try {
-    run.route = run_route(file, start, progress);
+    run.route = run_route(file, start, origin, progress);
   } catch (const InputError& e) {
     throw InputError(locate_solver_error(file, e.what()));
-  }
-  if (start != nullptr && request.member && request.member->secant_from > 0) {
-    run.route.start = "the secant through members " + std::to_string(request.member->secant_from) +
-                      " and " + std::to_string(request.member->warm_start_from);
   }
   if (!run.route.evaluation_error.empty()) {
     const io::StageFile& stage = file.stages[static_cast<std::size_t>(run.route.failed_stage)];
@@ -141,8 +140,7 @@ int solve_command(const SolveArgs& given, std::ostream& out, std::ostream& err) 
   request.folder = args.output.empty() ? file.output.folder : args.output;
   if (!args.output.empty()) file.key_locations.erase("output.folder");
   request.plots = !args.no_plots;
-  request.plot_format =
-      parse_plot_format(args.plot_format.value_or(file.output.plot_format), "output.plot_format");
+  request.plot_format = chosen_plot_format(args.plot_format, file.output.plot_format);
   request.parse_seconds = parse_seconds;
   request.started = t_start;
   const RouteRun run = solve_and_write(file, nullptr, progress, request);

@@ -119,6 +119,11 @@ void text(std::string& out, double x, double y, const char* anchor, const std::s
          extra + ">" + escaped(s) + "</text>\n";
 }
 
+void dot(std::string& out, double x, double y, double radius, int colour) {
+  out += "<circle cx=\"" + fixed(x) + "\" cy=\"" + fixed(y) + "\" r=\"" + fixed(radius) +
+         "\" fill=\"" + kColours[colour % kNumColours] + "\"/>\n";
+}
+
 // Indices of the points of [begin, end) to draw: all of them, or when there are more than four
 // per pixel column each column's first, lowest, highest and last.
 std::vector<int> drawn_points(const std::vector<double>& px, const std::vector<double>& py,
@@ -210,19 +215,14 @@ void draw_panel(std::string& out, const SvgPanel& panel, const std::string& x_la
         d += (k == 0 ? "M" : "L") + fixed(px[keep[k]]) + " " + fixed(py[keep[k]]);
       }
       // A single point would draw nothing as a path: a dot instead.
-      if (keep.size() == 1 && !curve.markers) {
-        out += "<circle cx=\"" + fixed(px[keep[0]]) + "\" cy=\"" + fixed(py[keep[0]]) +
-               "\" r=\"2\" fill=\"" + kColours[colour % kNumColours] + "\"/>\n";
-      }
+      if (keep.size() == 1 && !curve.markers) dot(out, px[keep[0]], py[keep[0]], 2.0, colour);
     }
     if (!d.empty()) {
       out += "<path d=\"" + d + "\" stroke=\"" + kColours[colour % kNumColours] +
              "\" stroke-width=\"1.5\" fill=\"none\" stroke-linejoin=\"round\"/>\n";
     }
     for (int i = 0; curve.markers && i < n; ++i) {
-      if (!std::isfinite(px[i]) || !std::isfinite(py[i])) continue;
-      out += "<circle cx=\"" + fixed(px[i]) + "\" cy=\"" + fixed(py[i]) + "\" r=\"2.5\" fill=\"" +
-             kColours[colour % kNumColours] + "\"/>\n";
+      if (std::isfinite(px[i])) dot(out, px[i], py[i], 2.5, colour);
     }
   }
 }

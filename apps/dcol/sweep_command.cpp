@@ -182,11 +182,9 @@ void run_members(const SolveArgs& args, const io::ProblemFile& file, int first, 
     if (progress_stream != nullptr) {
       *progress_stream << "member " << k << "/" << members << ": " << sweep.argument << " = "
                        << value_text(value) << ", from "
-                       << (m.secant_from > 0
-                               ? "the secant through members " + std::to_string(m.secant_from) +
-                                     " and " + std::to_string(neighbour_member)
-                           : neighbour ? "member " + std::to_string(neighbour_member)
-                                       : std::string("a cold start"))
+                       << (m.secant_from > 0 ? secant_origin(m)
+                           : neighbour       ? "member " + std::to_string(neighbour_member)
+                                             : std::string("a cold start"))
                        << (skipped > 0 ? " at stage '" + member.stages.front().name + "'" : "")
                        << "\n";
     }
@@ -195,8 +193,7 @@ void run_members(const SolveArgs& args, const io::ProblemFile& file, int first, 
     OutputRequest request;
     request.folder = (fs::path(folder) / member_folder(k, members, value)).string();
     request.plots = !args.no_plots;
-    request.plot_format = parse_plot_format(args.plot_format.value_or(member.output.plot_format),
-                                            "output.plot_format");
+    request.plot_format = chosen_plot_format(args.plot_format, member.output.plot_format);
     request.parse_seconds = seconds_since(t0);
     request.started = t0;
     request.member = m;
@@ -541,11 +538,8 @@ int sweep_command(const SolveArgs& args, const io::ProblemFile& file, std::ostre
       << (jobs == 1 ? " process" : " processes") << "\n";
   if (whole) {
     write_summary_files(folder, file, rows, jobs, total, solved, code);
-    const io::OutputOptions& o = file.output;
-    const bool any_plot =
-        o.plot_states || o.plot_controls || o.plot_path || o.plot_costates || o.plot_hamiltonian;
     const bool figure =
-        !args.no_plots && any_plot && write_summary_figure(folder, file, rows, err);
+        !args.no_plots && file.output.any_plot() && write_summary_figure(folder, file, rows, err);
     out << "results in " << folder << ": summary.csv summary.json" << (figure ? " summary.svg" : "")
         << " and " << rows.size() << " member folders\n";
   } else {

@@ -148,23 +148,21 @@ std::vector<std::string> names(const std::string& path, const YAML::Node& n) {
   return v;
 }
 
-// Values a solve starts from (trajectories, parameters): NaN (null) would start it from garbage.
-VectorXd values(const std::string& path, const YAML::Node& n, const char* key) {
-  const VectorXd v = vector(path, n);
-  if (!v.allFinite()) fail(path, n, std::string(key) + ": values must be finite");
-  return v;
-}
-MatrixXd values(const std::string& path, const YAML::Node& n, Index rows, const char* key) {
-  const MatrixXd m = matrix(path, n, rows);
-  if (!m.allFinite()) fail(path, n, std::string(key) + ": values must be finite");
+// What a solve starts from (values or multipliers) must be finite: NaN (null) would start it
+// from garbage. `kind` names it in the message.
+template <class M>
+M finite(const std::string& path, const YAML::Node& n, M m, const char* key, const char* kind) {
+  if (!m.allFinite()) fail(path, n, std::string(key) + ": " + kind + " must be finite");
   return m;
 }
-
-// A vector of multipliers: NaN (null) would start the solver from garbage.
-VectorXd finite(const std::string& path, const YAML::Node& n, const char* key) {
-  const VectorXd v = vector(path, n);
-  if (!v.allFinite()) fail(path, n, std::string(key) + ": multipliers must be finite");
-  return v;
+VectorXd finite_values(const std::string& path, const YAML::Node& n, const char* key) {
+  return finite(path, n, vector(path, n), key, "values");
+}
+MatrixXd finite_values(const std::string& path, const YAML::Node& n, Index rows, const char* key) {
+  return finite(path, n, matrix(path, n, rows), key, "values");
+}
+VectorXd finite_multipliers(const std::string& path, const YAML::Node& n, const char* key) {
+  return finite(path, n, vector(path, n), key, "multipliers");
 }
 
 // The multiplier estimates of a phase, each with the shape write_json gave it. Rows of a matrix
@@ -180,8 +178,7 @@ void read_multipliers(const std::string& path, const YAML::Node& m, PhaseTraject
     if (a.cols() != cols) {
       fail(path, n, std::string(key) + ": expected " + std::to_string(cols) + " columns");
     }
-    if (!a.allFinite()) fail(path, n, std::string(key) + ": multipliers must be finite");
-    return a;
+    return finite(path, n, a, key, "multipliers");
   };
   p.costates = shaped("costates", nx, nodes);
   p.hamiltonian = vector(path, need(path, m, "hamiltonian"));
@@ -197,7 +194,7 @@ void read_multipliers(const std::string& path, const YAML::Node& m, PhaseTraject
   if (!interpolation.IsSequence() || interpolation.size() > 0) {
     p.interpolation_density = shaped("interpolation", nx, nodes - 1);
   }
-  p.boundary_multipliers = finite(path, need(path, m, "boundary"), "boundary");
+  p.boundary_multipliers = finite_multipliers(path, need(path, m, "boundary"), "boundary");
 }
 
 }  // namespace
@@ -212,7 +209,7 @@ Solution read_json(const std::string& path, bool multipliers) {
   s.status = need(path, root, "succeeded").as<bool>() ? nlp::SolveStatus::kSolved
                                                       : nlp::SolveStatus::kSolverError;
   s.parameter_names = names(path, need(path, root, "parameter_names"));
-  s.parameters = values(path, need(path, root, "parameters"), "parameters");
+  s.parameters = finite_values(path, need(path, root, "parameters"), "parameters");
   const YAML::Node phases = need(path, root, "phases");
   if (!phases.IsSequence()) fail(path, phases, "expected an array of phases");
   for (const auto& ph : phases) {
@@ -220,7 +217,7 @@ Solution read_json(const std::string& path, bool multipliers) {
     p.name = need(path, ph, "name").as<std::string>();
     try {
       p.scheme = transcription::parse_scheme(need(path, ph, "scheme").as<std::string>());
-      p.mesh = transcription::Mesh(values(path, need(path, ph, "mesh"), "mesh"));
+      p.mesh = transcription::Mesh(finite_values(path, need(path, ph, "mesh"), "mesh"));
     } catch (const InputError& e) {
       fail(path, ph, e.what());
     }
@@ -231,8 +228,8 @@ Solution read_json(const std::string& path, bool multipliers) {
     p.control_names = names(path, need(path, ph, "control_names"));
     const Index nx = static_cast<Index>(p.state_names.size());
     const Index nu = static_cast<Index>(p.control_names.size());
-    p.states = values(path, need(path, ph, "states"), nx, "states");
-    p.controls = values(path, need(path, ph, "controls"), nu, "controls");
+    p.states = finite_values(path, need(path, ph, "states"), nx, "states");
+    p.controls = finite_values(path, need(path, ph, "controls"), nu, "controls");
     p.derivatives = matrix(path, need(path, ph, "derivatives"), nx);
     const Index nodes = p.mesh.nodes().size();
     if (p.states.cols() != nodes || p.derivatives.cols() != nodes ||
@@ -249,9 +246,10 @@ Solution read_json(const std::string& path, bool multipliers) {
       }
     }
     if (p.scheme != transcription::Scheme::kTrapezoidal) {
-      p.mid_states = values(path, need(path, ph, "mid_states"), nx, "mid_states");
-      p.mid_controls = nu > 0 ? values(path, need(path, ph, "mid_controls"), nu, "mid_controls")
-                              : MatrixXd(0, nodes - 1);
+      p.mid_states = finite_values(path, need(path, ph, "mid_states"), nx, "mid_states");
+      p.mid_controls = nu > 0
+                           ? finite_values(path, need(path, ph, "mid_controls"), nu, "mid_controls")
+                           : MatrixXd(0, nodes - 1);
     }
     // Optional: results of solves without multipliers, and older files.
     if (const YAML::Node m = ph["multipliers"]; multipliers && m.IsDefined()) {
@@ -260,20 +258,20 @@ Solution read_json(const std::string& path, bool multipliers) {
     s.phases.push_back(std::move(p));
   }
   if (const YAML::Node m = root["multipliers"]; multipliers && m.IsDefined()) {
-    s.linkage_multipliers = finite(path, need(path, m, "linkage"), "linkage");
+    s.linkage_multipliers = finite_multipliers(path, need(path, m, "linkage"), "linkage");
     const YAML::Node times = need(path, m, "time_bounds");
     if (!times.IsSequence() || times.size() != s.phases.size()) {
       fail(path, times, "expected one array of 4 time-bound multipliers per phase");
     }
     for (const auto& t : times) {
-      const VectorXd z = finite(path, t, "time_bounds");
+      const VectorXd z = finite_multipliers(path, t, "time_bounds");
       if (z.size() != 4) fail(path, t, "expected 4 time-bound multipliers");
       s.time_bound_multipliers.emplace_back(z);
     }
     s.parameter_lower_multipliers =
-        finite(path, need(path, m, "parameter_lower"), "parameter_lower");
+        finite_multipliers(path, need(path, m, "parameter_lower"), "parameter_lower");
     s.parameter_upper_multipliers =
-        finite(path, need(path, m, "parameter_upper"), "parameter_upper");
+        finite_multipliers(path, need(path, m, "parameter_upper"), "parameter_upper");
     if (s.parameter_lower_multipliers.size() != s.parameters.size() ||
         s.parameter_upper_multipliers.size() != s.parameters.size()) {
       fail(path, m, "parameter multipliers need one entry per parameter");

@@ -58,7 +58,10 @@ struct OutputOptions {
   bool plot_costates = true;
   bool plot_hamiltonian = true;
   std::string plot_format = "svg";  // "svg" (written by dcol) or "png" (made by gnuplot)
-  int samples_per_interval = 10;    // of the dense grid of trajectory.csv and the plots
+  bool any_plot() const {
+    return plot_states || plot_controls || plot_path || plot_costates || plot_hamiltonian;
+  }
+  int samples_per_interval = 10;  // of the dense grid of trajectory.csv and the plots
 };
 
 // One solve of a file's route, complete: the top-level keys with the stage's replacements.

@@ -896,6 +896,40 @@ TEST(CliShuttle, TheShuttleFilesCheck) {
   }
 }
 
+// The main job as the README's first command runs it: the minimum-time route to its optimum, and
+// the figures of the paper's Figs. 4 to 7 (wall distance, torques, states, Hamiltonian), each
+// panel with its curve.
+TEST(CliShuttle, MainJobWritesThePapersFigures) {
+  const std::string dir = temp_dir("main_job");
+  const CliRun r = run({"solve", problem("shuttle/min_time.yaml"), "-o", dir, "-q"});
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_NEAR(json_number(dir + "/result.json", {"objective"}) / 83.8234502591, 1.0, 1e-6);
+  const auto curves = [](const std::string& svg) {
+    int n = 0;
+    for (std::size_t at = svg.find("stroke-width=\"1.5\""); at != std::string::npos;
+         at = svg.find("stroke-width=\"1.5\"", at + 1)) {
+      ++n;
+    }
+    return n;
+  };
+  const struct {
+    const char* file;
+    std::vector<std::string> panels;
+  } figures[] = {{"path.svg", {"path.wall"}},
+                 {"controls.svg", {"u1", "u2", "u3"}},
+                 {"states.svg",
+                  {"phi1", "phi2", "phi3", "q1", "q2", "q3", "phi1_dot", "phi2_dot", "phi3_dot",
+                   "q1_dot", "q2_dot", "q3_dot"}},
+                 {"hamiltonian.svg", {"hamiltonian"}}};
+  for (const auto& f : figures) {
+    const std::string svg = read_text(dir + "/" + f.file);
+    for (const std::string& panel : f.panels) {
+      EXPECT_THAT(svg, HasSubstr(">" + panel + "</text>")) << f.file;
+    }
+    EXPECT_EQ(curves(svg), static_cast<int>(f.panels.size())) << f.file;
+  }
+}
+
 // Table 1 as the shipped file runs it: the first member by continuation (energy without the wall,
 // then with it), the others at the wall stage from the secant through the two members before. The
 // references are this route's optima (a regression check; table1_direct.yaml's route reaches

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -58,6 +59,47 @@ TEST(ThreadPool, ZeroMeansOneThreadPerCore) {
   EXPECT_EQ(dcol::ThreadPool::resolve(-2), cores);
   EXPECT_EQ(dcol::ThreadPool::resolve(5), 5);
   EXPECT_EQ(dcol::ThreadPool(5).size(), 5);
+}
+
+// A worker joins a run whether it is still awake from the run before or has gone to sleep and
+// must be woken: the run's first task holds the caller until another thread has run a task
+// (a lost wake-up would hold it until the time-out).
+TEST(ThreadPool, WorkersJoinRunsAwakeAndAfterSleeping) {
+  dcol::ThreadPool pool(2);
+  for (const auto pause : {std::chrono::microseconds(0), 3 * dcol::ThreadPool::kStayAwake,
+                           std::chrono::microseconds(0)}) {
+    std::this_thread::sleep_for(pause);
+    std::atomic<bool> worker_ran{false};
+    pool.run(2, [&](int, int thread) {
+      if (thread != 0) {
+        worker_ran = true;
+        return;
+      }
+      const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+      while (!worker_ran && std::chrono::steady_clock::now() < until) std::this_thread::yield();
+    });
+    EXPECT_TRUE(worker_ran) << "after a pause of " << pause.count() << " us";
+  }
+}
+
+// Runs of every size with pauses shorter and longer than the workers stay awake: every task
+// runs once per run, none after its run returned (a worker joining a finished run would).
+TEST(ThreadPool, RunsWithAndWithoutPausesRunEveryTaskOnce) {
+  dcol::ThreadPool pool(3);
+  std::atomic<int> running_after_return{0};
+  for (int r = 0; r < 120; ++r) {
+    if (r % 4 == 3) std::this_thread::sleep_for(2 * dcol::ThreadPool::kStayAwake);
+    const int count = 1 + r % 7;
+    std::vector<std::atomic<int>> runs(static_cast<std::size_t>(count));
+    std::atomic<bool> returned{false};
+    pool.run(count, [&](int i, int) {
+      if (returned) ++running_after_return;
+      runs[static_cast<std::size_t>(i)].fetch_add(1);
+    });
+    returned = true;
+    for (int i = 0; i < count; ++i) ASSERT_EQ(runs[static_cast<std::size_t>(i)].load(), 1) << r;
+  }
+  EXPECT_EQ(running_after_return.load(), 0);
 }
 
 }  // namespace

@@ -1,20 +1,37 @@
 // A fork-join pool for evaluating independent pieces of work (a transcription's points) in a
 // fixed set of threads that live as long as the pool: the calling thread works too, so a pool
 // of size n starts n - 1 workers. One run at a time; runs do not allocate.
+//
+// Waking a sleeping thread is slow where cores are virtual: on a 2-core VM a notification costs
+// the caller 40 to 180 us and the worker starts 100 to 500 us later, more than a run of a small
+// grid's derivatives takes. So after a run the workers stay awake for a while (kStayAwake),
+// polling for the next run with the processor's pause hint between polls (sched_yield instead
+// slowed a memory-bound loop on the other core 1.7 times there, pausing by about 15 %), and the
+// caller only notifies workers that went to sleep; and the caller never waits for a worker that has
+// not joined the run: once every task is taken it waits only for the tasks still running.
 #pragma once
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <exception>
 #include <mutex>
 #include <thread>
 #include <vector>
 
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
+
 namespace dcol {
 
 class ThreadPool {
  public:
+  // How long a worker polls for the next run before it sleeps: longer than the gaps between the
+  // evaluations of one solver iteration on small grids (the linear solves in between).
+  static constexpr std::chrono::microseconds kStayAwake{5000};
+
   // `threads` >= 1 is the number of threads that work in a run, the caller's included; 0 means
   // one per hardware thread.
   explicit ThreadPool(int threads) {
@@ -25,7 +42,7 @@ class ThreadPool {
   ~ThreadPool() {
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      stopping_ = true;
+      stopping_.store(true, std::memory_order_release);
     }
     start_.notify_all();
     for (std::thread& w : workers_) w.join();
@@ -55,18 +72,28 @@ class ThreadPool {
     }
     Job job{count, [](void* fn, int i, int thread) { (*static_cast<Task*>(fn))(i, thread); },
             &task};
+    bool wake = false;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       job_ = &job;
       next_.store(0, std::memory_order_relaxed);
-      busy_ = static_cast<int>(workers_.size());
-      ++generation_;
+      generation_.fetch_add(1, std::memory_order_release);
+      wake = sleeping_ > 0;
     }
-    start_.notify_all();
+    if (wake) start_.notify_all();
     drain(job, 0);
-    std::unique_lock<std::mutex> lock(mutex_);
-    done_.wait(lock, [this] { return busy_ == 0; });
-    job_ = nullptr;
+    // Every task is taken: wait for those still running on workers that joined, then close the
+    // run so that a worker arriving late does not join it.
+    for (;;) {
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (joined_ == 0) {
+          job_ = nullptr;
+          break;
+        }
+      }
+      relax();
+    }
     if (error_) {
       std::exception_ptr e = error_;
       error_ = nullptr;
@@ -94,33 +121,65 @@ class ThreadPool {
     }
   }
 
+  // A short wait that leaves the core's resources to others, without a system call.
+  static void relax() {
+#if defined(__x86_64__) || defined(__i386__)
+    for (int i = 0; i < 16; ++i) _mm_pause();
+#else
+    std::this_thread::yield();
+#endif
+  }
+
+  // Polls for a run after `seen` for kStayAwake, relaxing between polls; false when none came.
+  bool await_awake(unsigned long seen) const {
+    const auto until = std::chrono::steady_clock::now() + kStayAwake;
+    for (int polls = 0;; ++polls) {
+      if (generation_.load(std::memory_order_acquire) != seen ||
+          stopping_.load(std::memory_order_acquire)) {
+        return true;
+      }
+      if (polls % 64 == 63 && std::chrono::steady_clock::now() > until) return false;
+      relax();
+    }
+  }
+
   void work(int thread) {
     unsigned long seen = 0;
     for (;;) {
+      const bool awake = await_awake(seen);
       const Job* job = nullptr;
       {
         std::unique_lock<std::mutex> lock(mutex_);
-        start_.wait(lock, [&] { return stopping_ || generation_ != seen; });
-        if (stopping_) return;
-        seen = generation_;
+        if (!awake) {
+          ++sleeping_;
+          start_.wait(lock, [&] {
+            return stopping_.load(std::memory_order_relaxed) ||
+                   generation_.load(std::memory_order_relaxed) != seen;
+          });
+          --sleeping_;
+        }
+        if (stopping_.load(std::memory_order_relaxed)) return;
+        seen = generation_.load(std::memory_order_relaxed);
+        // Join only while tasks are left: the caller then waits for this thread's tasks.
+        if (job_ == nullptr || next_.load(std::memory_order_relaxed) >= job_->count) continue;
         job = job_;
+        ++joined_;
       }
       drain(*job, thread);
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        if (--busy_ == 0) done_.notify_one();
-      }
+      std::lock_guard<std::mutex> lock(mutex_);
+      --joined_;
     }
   }
 
   std::vector<std::thread> workers_;
   std::mutex mutex_;
-  std::condition_variable start_, done_;
+  std::condition_variable start_;
   const Job* job_ = nullptr;
   std::atomic<int> next_{0};
-  int busy_ = 0;
-  unsigned long generation_ = 0;
-  bool stopping_ = false;
+  int joined_ = 0;    // workers in the current run
+  int sleeping_ = 0;  // workers waiting on start_
+  std::atomic<unsigned long> generation_{0};
+  std::atomic<bool> stopping_{false};
   std::exception_ptr error_;
 };
 

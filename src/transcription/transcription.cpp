@@ -165,12 +165,11 @@ class Transcription::Impl {
  private:
   struct Instance {
     int function = -1;
-    int z = 0;               // offset into z_, z_const_
-    int out = 0;             // offset into out_
-    int jac = 0;             // offset into jac_
-    int hess = 0;            // offset into hess_store_
-    int map = 0;             // offset into map_ptr_ (num_inputs + 1 entries)
-    int own_workspace = -1;  // into instance_workspaces_, or -1: the thread's workspace
+    int z = 0;     // offset into z_, z_const_
+    int out = 0;   // offset into out_
+    int jac = 0;   // offset into jac_
+    int hess = 0;  // offset into hess_store_
+    int map = 0;   // offset into map_ptr_ (num_inputs + 1 entries)
     std::string where;
     const ad::VectorFunction& fn(const Impl& impl) const { return impl.functions[function].fn; }
   };
@@ -272,16 +271,14 @@ class Transcription::Impl {
     }
     return true;
   }
+  // One workspace per function and thread, reused by every point that thread evaluates, so
+  // that it stays in the core's cache. (A workspace per point would let a point's Hessian reuse
+  // its Jacobian's tangents, but the shuttle's 47 points then keep 6.3 MB of tangents between the
+  // two passes: on a 2-core VM with a shared L3 that made an iteration's derivatives 3.6 times
+  // slower.)
   ad::VectorFunction::Workspace& workspace(const Instance& inst, int thread) const {
-    if (inst.own_workspace >= 0) return instance_workspaces_[inst.own_workspace];
     return functions[inst.function].ws[thread];
   }
-  // Mapped points' instances of functions whose Hessian reuses the Jacobian's work at the same
-  // point (Ipopt asks for both at each iterate) get a workspace of their own, within a budget; a
-  // point is evaluated by one thread at a time, so these need no locking.
-  void assign_instance_workspaces();
-  static constexpr std::size_t kInstanceWorkspaceBudget = std::size_t{256} << 20;
-  mutable std::vector<ad::VectorFunction::Workspace> instance_workspaces_;
 
   std::vector<Instance> instances_;
   std::vector<Point> points_;
@@ -331,7 +328,6 @@ Transcription::Impl::Impl(const ocp::Problem& p, std::vector<PhaseGrid> grids) :
   for (int p = 0; p < static_cast<int>(points_.size()); ++p) {
     if (points_[p].compressed < 0) mapped_points_.push_back(p);
   }
-  assign_instance_workspaces();
   cross_.assign(max_inputs_, 0.0);
   cached_x_ = VectorXd::Constant(layout.num_variables, std::nan(""));
   build_compressed_patterns();
@@ -1016,22 +1012,6 @@ void Transcription::Impl::for_mapped_points(Fn&& fn) {
     pool_->run(count, [&](int i, int thread) { fn(points_[mapped_points_[i]], thread); });
   } else {
     for (int i = 0; i < count; ++i) fn(points_[mapped_points_[i]], 0);
-  }
-}
-
-void Transcription::Impl::assign_instance_workspaces() {
-  std::size_t bytes = 0;
-  for (int p : mapped_points_) {
-    for_point_instances(points_[p], [&](int i) {
-      Instance& inst = instances_[i];
-      const ad::VectorFunction& fn = inst.fn(*this);
-      if (!fn.hessian_reuses_jacobian() || bytes > kInstanceWorkspaceBudget) return;
-      ad::VectorFunction::Workspace ws = fn.make_workspace();
-      bytes += ws.bytes();
-      if (bytes > kInstanceWorkspaceBudget) return;
-      inst.own_workspace = static_cast<int>(instance_workspaces_.size());
-      instance_workspaces_.push_back(std::move(ws));
-    });
   }
 }
 

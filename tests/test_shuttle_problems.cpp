@@ -85,16 +85,23 @@ TEST(ShuttleWall, DerivativesMatchFiniteDifferences) {
 
 // Table 1: minimum energy at t_f = 100 s on 23 intervals (24 grid points), q3(0) from 2.205 down
 // to 1.9, as table1_direct.yaml runs it: the second member from the first's solution, every later
-// one from the secant through the two before it, with the neighbour solver options. The references
-// are this route's optima (a regression check: another route may reach other local optima; see
-// the README). The cold first member is sensitive to the last bits of the derivatives: the
-// Hessian's evaluation order alone moves it between neighbouring optima, and the warm starts
-// carry that down the family.
-TEST(ShuttleTable1, FamilyConvergesToTheStoredOptima) {
+// one from the secant through the two before it, with the neighbour solver options. The cold
+// first member (the wall on from the linear guess, 228 iterations) is sensitive to the last bits
+// of the linear algebra: with OpenBLAS's kernels for AVX2 the members reach the stored optima to
+// 1e-8, with those for AVX-512 or SSE3 (or reference BLAS) optima 0.4 to 0.9 % lower for the
+// first members and 0.3 to 0.8 % higher for the last, with those for AVX 0.3 % lower to 2.6 %
+// higher; the warm starts carry the first member's optimum down the family. What every host
+// reproduces: all converge, near the stored optima (3 %), on a branch at least 20 % above the
+// one the continuation route of table1.yaml reaches (its optima, to 1e-6, are the regression
+// check of CliShuttle.Table1FileReachesTheStoredOptima).
+TEST(ShuttleTable1, DirectRouteConvergesOnTheHigherBranch) {
   const ShuttleArm arm;
   const double reference[11] = {5.3070345e7, 5.3084951e7, 5.3114747e7, 5.3997591e7,
                                 5.5008762e7, 5.6067364e7, 5.6895322e7, 5.7291326e7,
                                 5.7334521e7, 5.7336167e7, 5.7291176e7};
+  const double continuation_route[11] = {4.1317257e7, 4.1330135e7, 4.1355781e7, 4.1962288e7,
+                                         4.2422578e7, 4.2765182e7, 4.2992075e7, 4.3104722e7,
+                                         4.3118421e7, 4.3119090e7, 4.3106076e7};
   const auto& q3 = dcol::models::shuttle_arm::kTable1InitialQ3;
   dcol::solution::Solution older, newer;
   auto cold = grid(23);
@@ -111,7 +118,8 @@ TEST(ShuttleTable1, FamilyConvergesToTheStoredOptima) {
                  : dcol::solve(problem, warm,
                                dcol::secant_prediction(older, q3[i - 2], newer, q3[i - 1], q3[i]));
     ASSERT_TRUE(s.succeeded()) << "q3(0) = " << po.q3_initial << ": " << s.message;
-    EXPECT_NEAR(s.objective / reference[i], 1.0, 1e-6) << "q3(0) = " << po.q3_initial;
+    EXPECT_NEAR(s.objective / reference[i], 1.0, 3e-2) << "q3(0) = " << po.q3_initial;
+    EXPECT_GT(s.objective, 1.2 * continuation_route[i]) << "q3(0) = " << po.q3_initial;
     // Constraints hold at the nodes; the wall is active somewhere for the first members, whose
     // satellite starts touching it.
     EXPECT_GE(s.margins.empty() ? 0.0 : s.margins[0].min_margin_nodes, -1e-6);

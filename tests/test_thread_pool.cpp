@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <memory>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -61,45 +62,64 @@ TEST(ThreadPool, ZeroMeansOneThreadPerCore) {
   EXPECT_EQ(dcol::ThreadPool(5).size(), 5);
 }
 
-// A worker joins a run whether it is still awake from the run before or has gone to sleep and
-// must be woken: the run's first task holds the caller until another thread has run a task
-// (a lost wake-up would hold it until the time-out).
+// A worker joins a run whether it is still awake from the run before or asleep and woken: the
+// run's first task holds the caller until another thread has run a task (a lost wake-up would
+// hold it until the time-out).
 TEST(ThreadPool, WorkersJoinRunsAwakeAndAfterSleeping) {
   dcol::ThreadPool pool(2);
-  for (const auto pause : {std::chrono::microseconds(0), 3 * dcol::ThreadPool::kStayAwake,
-                           std::chrono::microseconds(0)}) {
-    std::this_thread::sleep_for(pause);
+  const auto within = [](auto condition) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (!condition() && std::chrono::steady_clock::now() < until) std::this_thread::yield();
+    return condition();
+  };
+  for (const bool asleep : {false, true, false}) {
+    if (asleep) {
+      ASSERT_TRUE(within([&] { return pool.sleeping() == 1; }));
+    }
     std::atomic<bool> worker_ran{false};
     pool.run(2, [&](int, int thread) {
       if (thread != 0) {
         worker_ran = true;
         return;
       }
-      const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-      while (!worker_ran && std::chrono::steady_clock::now() < until) std::this_thread::yield();
+      within([&] { return worker_ran.load(); });
     });
-    EXPECT_TRUE(worker_ran) << "after a pause of " << pause.count() << " us";
+    EXPECT_TRUE(worker_ran) << (asleep ? "woken" : "awake");
   }
 }
 
 // Runs of every size with pauses shorter and longer than the workers stay awake: every task
-// runs once per run, none after its run returned (a worker joining a finished run would).
+// runs once per run and all have returned when the run does. Each run's state lives on the heap
+// and is freed (and poisoned) right after it, so a worker that touched a finished run would
+// count in the wrong place or, under AddressSanitizer, fault.
 TEST(ThreadPool, RunsWithAndWithoutPausesRunEveryTaskOnce) {
   dcol::ThreadPool pool(3);
-  std::atomic<int> running_after_return{0};
   for (int r = 0; r < 120; ++r) {
     if (r % 4 == 3) std::this_thread::sleep_for(2 * dcol::ThreadPool::kStayAwake);
-    const int count = 1 + r % 7;
-    std::vector<std::atomic<int>> runs(static_cast<std::size_t>(count));
-    std::atomic<bool> returned{false};
-    pool.run(count, [&](int i, int) {
-      if (returned) ++running_after_return;
-      runs[static_cast<std::size_t>(i)].fetch_add(1);
+    const int count = 2 + r % 7;
+    auto runs = std::make_unique<std::vector<std::atomic<int>>>(static_cast<std::size_t>(count));
+    auto finished = std::make_unique<std::atomic<int>>(0);
+    pool.run(count, [&runs, &finished](int i, int) {
+      if (i % 3 == 0) std::this_thread::sleep_for(std::chrono::microseconds(50));
+      (*runs)[static_cast<std::size_t>(i)].fetch_add(1);
+      finished->fetch_add(1);
     });
-    returned = true;
-    for (int i = 0; i < count; ++i) ASSERT_EQ(runs[static_cast<std::size_t>(i)].load(), 1) << r;
+    ASSERT_EQ(finished->load(), count) << r;
+    for (int i = 0; i < count; ++i) ASSERT_EQ((*runs)[static_cast<std::size_t>(i)].load(), 1) << r;
+    for (auto& n : *runs) n = -1000;
+    finished->store(-1000);
   }
-  EXPECT_EQ(running_after_return.load(), 0);
+}
+
+// Tasks passed as named (lvalue) callables, also const ones.
+TEST(ThreadPool, AcceptsNamedCallables) {
+  dcol::ThreadPool pool(2);
+  std::atomic<int> sum{0};
+  auto add = [&sum](int i, int) { sum += i; };
+  pool.run(10, add);
+  const auto add_const = add;
+  pool.run(10, add_const);
+  EXPECT_EQ(sum.load(), 90);
 }
 
 }  // namespace

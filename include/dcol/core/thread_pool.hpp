@@ -16,8 +16,10 @@
 #include <chrono>
 #include <condition_variable>
 #include <exception>
+#include <memory>
 #include <mutex>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 #if defined(__x86_64__) || defined(__i386__)
@@ -52,6 +54,12 @@ class ThreadPool {
 
   int size() const { return static_cast<int>(workers_.size()) + 1; }
 
+  // Workers waiting for a run in the kernel (not polling); for tests and diagnostics.
+  int sleeping() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return sleeping_;
+  }
+
   // The number of threads a request for `threads` means: itself when positive, else one per
   // hardware thread (at least 1).
   static int resolve(int threads) {
@@ -70,8 +78,9 @@ class ThreadPool {
       for (int i = 0; i < count; ++i) task(i, 0);
       return;
     }
-    Job job{count, [](void* fn, int i, int thread) { (*static_cast<Task*>(fn))(i, thread); },
-            &task};
+    using Callable = std::remove_reference_t<Task>;
+    Job job{count, [](void* fn, int i, int thread) { (*static_cast<Callable*>(fn))(i, thread); },
+            const_cast<void*>(static_cast<const void*>(std::addressof(task)))};
     bool wake = false;
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -82,17 +91,20 @@ class ThreadPool {
     }
     if (wake) start_.notify_all();
     drain(job, 0);
-    // Every task is taken: wait for those still running on workers that joined, then close the
-    // run so that a worker arriving late does not join it.
-    for (;;) {
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        if (joined_ == 0) {
-          job_ = nullptr;
-          break;
-        }
-      }
+    // Every task is taken: wait for those still running on workers that joined (polling while
+    // they are short, then in the kernel), then close the run so that a worker arriving late
+    // does not join it.
+    const auto until = std::chrono::steady_clock::now() + kStayAwake;
+    for (int polls = 0; joined_.load(std::memory_order_acquire) != 0; ++polls) {
+      if (polls % 64 == 63 && std::chrono::steady_clock::now() > until) break;
       relax();
+    }
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      caller_waiting_ = true;
+      done_.wait(lock, [this] { return joined_.load(std::memory_order_relaxed) == 0; });
+      caller_waiting_ = false;
+      job_ = nullptr;
     }
     if (error_) {
       std::exception_ptr e = error_;
@@ -123,11 +135,15 @@ class ThreadPool {
 
   // A short wait that leaves the core's resources to others, without a system call.
   static void relax() {
+    for (int i = 0; i < 16; ++i) {
 #if defined(__x86_64__) || defined(__i386__)
-    for (int i = 0; i < 16; ++i) _mm_pause();
+      _mm_pause();
+#elif defined(__aarch64__) || defined(__arm__)
+      asm volatile("yield");
 #else
-    std::this_thread::yield();
+      std::atomic_signal_fence(std::memory_order_seq_cst);
 #endif
+    }
   }
 
   // Polls for a run after `seen` for kStayAwake, relaxing between polls; false when none came.
@@ -163,21 +179,24 @@ class ThreadPool {
         // Join only while tasks are left: the caller then waits for this thread's tasks.
         if (job_ == nullptr || next_.load(std::memory_order_relaxed) >= job_->count) continue;
         job = job_;
-        ++joined_;
+        joined_.fetch_add(1, std::memory_order_relaxed);
       }
       drain(*job, thread);
       std::lock_guard<std::mutex> lock(mutex_);
-      --joined_;
+      if (joined_.fetch_sub(1, std::memory_order_release) == 1 && caller_waiting_) {
+        done_.notify_one();
+      }
     }
   }
 
   std::vector<std::thread> workers_;
-  std::mutex mutex_;
-  std::condition_variable start_;
+  mutable std::mutex mutex_;
+  std::condition_variable start_, done_;
   const Job* job_ = nullptr;
-  std::atomic<int> next_{0};
-  int joined_ = 0;    // workers in the current run
-  int sleeping_ = 0;  // workers waiting on start_
+  alignas(64) std::atomic<int> next_{0};    // taken by every task: a cache line of its own
+  alignas(64) std::atomic<int> joined_{0};  // workers in the current run
+  int sleeping_ = 0;                        // workers waiting on start_
+  bool caller_waiting_ = false;             // the caller waits on done_
   std::atomic<unsigned long> generation_{0};
   std::atomic<bool> stopping_{false};
   std::exception_ptr error_;

@@ -18,6 +18,8 @@ using dcol::VecIn;
 using dcol::VecOut;
 
 struct PointFunction {
+  // Only the model's own capacity is compiled for the duals (a build-time saving).
+  static constexpr int kAdCapacity = dcol::models::ShuttleArm::kAdCapacity;
   dcol::models::ShuttleArm arm;
   template <class T>
   void operator()(const VecIn<T>& z, VecOut<T>& out) const {

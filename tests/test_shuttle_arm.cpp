@@ -481,6 +481,8 @@ TEST(ShuttleArm, ConcurrentEvaluationFromThreads) {
 
 // The optimal-control layer's point layout: z = [x (12), u (3), t].
 struct PointFunction {
+  // Only the model's own capacity is compiled for the duals (a build-time saving).
+  static constexpr int kAdCapacity = ShuttleArm::kAdCapacity;
   ShuttleArm arm;
   template <class T>
   void operator()(const VecIn<T>& z, VecOut<T>& out) const {

@@ -87,6 +87,8 @@ struct EigenCode {
 };
 
 struct ShuttlePoint {
+  // Only the model's own capacity is compiled for the duals (a build-time saving).
+  static constexpr int kAdCapacity = dcol::models::ShuttleArm::kAdCapacity;
   dcol::models::ShuttleArm arm;
   template <class T>
   void operator()(const VecIn<T>& z, VecOut<T>& out) const {

@@ -58,7 +58,8 @@ class FunctionImpl {
   // Whether derivatives come from a recorded tape (at points where its guards hold).
   virtual bool taped() const { return false; }
   // Whether a Hessian at the point of the workspace's last Jacobian reuses that Jacobian's work
-  // (then a caller that evaluates many points gains from one workspace per point).
+  // (a caller with a workspace per point gains from it only while the workspaces stay in cache:
+  // the transcription keeps one per thread instead).
   virtual bool hessian_reuses_jacobian() const { return false; }
 
  protected:

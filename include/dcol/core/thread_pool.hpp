@@ -94,11 +94,7 @@ class ThreadPool {
     // Every task is taken: wait for those still running on workers that joined (polling while
     // they are short, then in the kernel), then close the run so that a worker arriving late
     // does not join it.
-    const auto until = std::chrono::steady_clock::now() + kStayAwake;
-    for (int polls = 0; joined_.load(std::memory_order_acquire) != 0; ++polls) {
-      if (polls % 64 == 63 && std::chrono::steady_clock::now() > until) break;
-      relax();
-    }
+    poll_awake([this] { return joined_.load(std::memory_order_acquire) == 0; });
     {
       std::unique_lock<std::mutex> lock(mutex_);
       caller_waiting_ = true;
@@ -146,14 +142,12 @@ class ThreadPool {
     }
   }
 
-  // Polls for a run after `seen` for kStayAwake, relaxing between polls; false when none came.
-  bool await_awake(unsigned long seen) const {
+  // Polls `done` for kStayAwake, relaxing between polls; false when it did not hold by then.
+  template <class Done>
+  static bool poll_awake(Done done) {
     const auto until = std::chrono::steady_clock::now() + kStayAwake;
     for (int polls = 0;; ++polls) {
-      if (generation_.load(std::memory_order_acquire) != seen ||
-          stopping_.load(std::memory_order_acquire)) {
-        return true;
-      }
+      if (done()) return true;
       if (polls % 64 == 63 && std::chrono::steady_clock::now() > until) return false;
       relax();
     }
@@ -161,17 +155,18 @@ class ThreadPool {
 
   void work(int thread) {
     unsigned long seen = 0;
+    const auto run_or_stop = [&] {
+      return generation_.load(std::memory_order_acquire) != seen ||
+             stopping_.load(std::memory_order_acquire);
+    };
     for (;;) {
-      const bool awake = await_awake(seen);
+      const bool awake = poll_awake(run_or_stop);
       const Job* job = nullptr;
       {
         std::unique_lock<std::mutex> lock(mutex_);
         if (!awake) {
           ++sleeping_;
-          start_.wait(lock, [&] {
-            return stopping_.load(std::memory_order_relaxed) ||
-                   generation_.load(std::memory_order_relaxed) != seen;
-          });
+          start_.wait(lock, run_or_stop);
           --sleeping_;
         }
         if (stopping_.load(std::memory_order_relaxed)) return;

@@ -20,6 +20,7 @@
 #include "dcol/io/result_file.hpp"
 #include "dcol/models/validation.hpp"
 #include "dcol/solution/writers.hpp"
+#include "table1_optima.hpp"
 
 namespace {
 
@@ -943,9 +944,7 @@ TEST(CliShuttle, Table1FileReachesTheStoredOptima) {
   EXPECT_THAT(r.out, HasSubstr("11 of 11 members solved"));
   EXPECT_THAT(r.err, HasSubstr("member 3/11: q3_initial = 2.202, from the secant through members "
                                "1 and 2 at stage 'wall'"));
-  const double reference[11] = {4.1317257e7, 4.1330135e7, 4.1355781e7, 4.1962288e7,
-                                4.2422578e7, 4.2765182e7, 4.2992075e7, 4.3104722e7,
-                                4.3118421e7, 4.3119090e7, 4.3106076e7};
+  const auto& reference = dcol::test::kTable1ContinuationOptima;
   const YAML::Node summary = YAML::LoadFile(dir + "/summary.json");
   ASSERT_EQ(summary["members"].size(), 11u);
   for (std::size_t k = 0; k < 11; ++k) {

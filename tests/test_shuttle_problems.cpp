@@ -9,6 +9,7 @@
 
 #include "dcol/continuation.hpp"
 #include "dcol/models/shuttle_problems.hpp"
+#include "table1_optima.hpp"
 
 namespace {
 
@@ -96,12 +97,8 @@ TEST(ShuttleWall, DerivativesMatchFiniteDifferences) {
 // check of CliShuttle.Table1FileReachesTheStoredOptima).
 TEST(ShuttleTable1, DirectRouteConvergesOnTheHigherBranch) {
   const ShuttleArm arm;
-  const double reference[11] = {5.3070345e7, 5.3084951e7, 5.3114747e7, 5.3997591e7,
-                                5.5008762e7, 5.6067364e7, 5.6895322e7, 5.7291326e7,
-                                5.7334521e7, 5.7336167e7, 5.7291176e7};
-  const double continuation_route[11] = {4.1317257e7, 4.1330135e7, 4.1355781e7, 4.1962288e7,
-                                         4.2422578e7, 4.2765182e7, 4.2992075e7, 4.3104722e7,
-                                         4.3118421e7, 4.3119090e7, 4.3106076e7};
+  const auto& reference = dcol::test::kTable1DirectOptima;
+  const auto& continuation_route = dcol::test::kTable1ContinuationOptima;
   const auto& q3 = dcol::models::shuttle_arm::kTable1InitialQ3;
   dcol::solution::Solution older, newer;
   auto cold = grid(23);

@@ -32,6 +32,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(fcl 0.7 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(SuiteSparseLibs REQUIRED)
+find_package(BLAS REQUIRED)
 
 add_subdirectory(src)
 add_subdirectory(apps)
@@ -48,7 +49,7 @@ endif()
 
 # Installation and the exported package: find_package(dcol) gives dcol::dcol.
 install(DIRECTORY include/dcol DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS dcol EXPORT dcolTargets
+install(TARGETS dcol dcol_pardiso EXPORT dcolTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}

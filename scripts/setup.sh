@@ -7,7 +7,7 @@ build_dir=${1:-build}
 
 packages=(cmake ninja-build pkg-config g++ coinor-libipopt-dev libsuitesparse-dev libfcl-dev
           libccd-dev libeigen3-dev libgtest-dev libgmock-dev libyaml-cpp-dev libbenchmark-dev
-          libboost-dev libopenblas0-serial gnuplot-nox)
+          libboost-dev libblas-dev libopenblas0-serial gnuplot-nox)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -3,6 +3,7 @@ configure_file(${PROJECT_SOURCE_DIR}/cmake/version.hpp.in
 
 add_library(dcol SHARED
   nlp/ipopt_solver.cpp
+  linalg/sparse_ldlt.cpp
   seed/axis_return.cpp
   seed/circle.cpp
   seed/clearance.cpp
@@ -59,6 +60,13 @@ target_link_libraries(dcol
 # FCL stays private: no public header includes it (geometry/fcl_distance.hpp is a pimpl).
 target_link_libraries(dcol PRIVATE fcl)
 # SuiteSparse stays private: seed/projection.cpp uses Eigen's CHOLMOD and SPQR support modules.
-target_link_libraries(dcol PRIVATE SuiteSparse::spqr SuiteSparse::cholmod)
+target_link_libraries(dcol PRIVATE SuiteSparse::spqr SuiteSparse::cholmod SuiteSparse::amd BLAS::BLAS ${CMAKE_DL_LIBS})
+
+# dcol's KKT solver behind Ipopt's loadable Pardiso interface: Ipopt's loader opens
+# "libpardiso.so", which is this library's soname (see linalg/pardiso_interface.cpp).
+add_library(dcol_pardiso SHARED linalg/pardiso_interface.cpp)
+target_link_libraries(dcol_pardiso PRIVATE dcol dcol_warnings)
+set_target_properties(dcol_pardiso PROPERTIES NO_SONAME ON)
+target_link_options(dcol_pardiso PRIVATE -Wl,-soname,libpardiso.so)
 install(FILES ${PROJECT_BINARY_DIR}/include/dcol/core/version.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/dcol/core)

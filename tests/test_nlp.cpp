@@ -195,6 +195,32 @@ TEST(Nlp, LimitedMemoryHessianReachesTheSameOptimum) {
   EXPECT_NEAR(s.objective, dcol::models::BrachistochroneOptimum{}.final_time(), 1e-6);
 }
 
+// dcol's own KKT solver (SparseLdlt behind Ipopt's Pardiso interface) against MUMPS: the same
+// optima, and on the brachistochrone the analytic one.
+TEST(Nlp, LdltLinearSolverReachesMumpsOptima) {
+  auto mumps = hs(30);
+  auto ldlt = hs(30);
+  ldlt.solver.linear_solver = dcol::nlp::LinearSolver::kLdlt;
+  const auto b_mumps = dcol::solve(dcol::models::brachistochrone(), mumps);
+  const auto b_ldlt = dcol::solve(dcol::models::brachistochrone(), ldlt);
+  ASSERT_TRUE(b_mumps.succeeded() && b_ldlt.succeeded()) << b_ldlt.message;
+  EXPECT_NEAR(b_ldlt.objective, dcol::models::BrachistochroneOptimum{}.final_time(), 1e-6);
+  EXPECT_NEAR(b_ldlt.objective, b_mumps.objective, 1e-9);
+  const auto d_mumps = dcol::solve(dcol::models::bryson_denham(), mumps);
+  const auto d_ldlt = dcol::solve(dcol::models::bryson_denham(), ldlt);
+  ASSERT_TRUE(d_mumps.succeeded() && d_ldlt.succeeded()) << d_ldlt.message;
+  EXPECT_NEAR(d_ldlt.objective, d_mumps.objective, 1e-8 * std::abs(d_mumps.objective));
+  EXPECT_LE(std::abs(d_ldlt.iterations - d_mumps.iterations), 3);
+}
+
+TEST(Nlp, LinearSolverNames) {
+  using dcol::nlp::LinearSolver;
+  EXPECT_EQ(dcol::nlp::linear_solver_from_string("ldlt"), LinearSolver::kLdlt);
+  EXPECT_EQ(dcol::nlp::linear_solver_from_string("mumps"), LinearSolver::kMumps);
+  EXPECT_STREQ(dcol::nlp::to_string(LinearSolver::kLdlt), "ldlt");
+  EXPECT_THROW(dcol::nlp::linear_solver_from_string("pardiso"), dcol::InputError);
+}
+
 TEST(Nlp, ResultReportsTimesAndFeasibility) {
   const auto s = dcol::solve(dcol::models::bryson_denham(), hs(30));
   ASSERT_TRUE(s.succeeded());

@@ -23,3 +23,5 @@ target_link_libraries(dcol_cli_core PRIVATE yaml-cpp)
 add_executable(dcol_cli main.cpp)
 set_target_properties(dcol_cli PROPERTIES OUTPUT_NAME dcol)
 target_link_libraries(dcol_cli PRIVATE dcol_cli_core dcol_warnings)
+# Solves that choose dcol's KKT solver open this library at run time.
+add_dependencies(dcol_cli dcol_pardiso)

@@ -120,7 +120,7 @@ const std::vector<std::string> kGuessKeys = {"from", "multipliers", "phases"};
 const std::vector<std::string> kPhaseGuessKeys = {"time", "states", "controls"};
 const std::vector<std::string> kSolverKeys = {
     "tolerance", "constraint_tolerance", "max_iterations", "max_cpu_seconds",
-    "hessian",   "user_scaling",         "ipopt"};
+    "hessian",   "user_scaling",         "linear_solver",  "ipopt"};
 const std::vector<std::string> kOutputKeys = {"folder", "plots", "plot_format",
                                               "samples_per_interval"};
 const std::vector<std::string> kPlotFormats = {"svg", "png"};
@@ -1567,6 +1567,14 @@ class Parser {
       o.exact_hessian = h == "exact";
     }
     if (n["user_scaling"]) o.user_scaling = boolean(n["user_scaling"], "'user_scaling' of " + what);
+    if (n["linear_solver"]) {
+      const std::string s = scalar(n["linear_solver"], "'linear_solver' of " + what);
+      if (s != "mumps" && s != "ldlt") {
+        fail(n["linear_solver"], "'linear_solver' of " + what + " must be mumps or ldlt, got '" +
+                                     s + "'" + suggestion(s, {"mumps", "ldlt"}));
+      }
+      o.linear_solver = nlp::linear_solver_from_string(s);
+    }
     if (n["ipopt"]) ipopt_options(n["ipopt"], "'ipopt' of " + what, "solver.ipopt.", o.ipopt);
   }
 

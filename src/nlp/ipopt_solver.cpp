@@ -1,4 +1,6 @@
 // The Ipopt 3.11 adapter. This is the only translation unit that includes Ipopt.
+#include <dlfcn.h>
+
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -44,9 +46,42 @@ const char* to_string(SolveStatus status) {
   return "unknown";
 }
 
+const char* to_string(LinearSolver solver) {
+  return solver == LinearSolver::kLdlt ? "ldlt" : "mumps";
+}
+
+LinearSolver linear_solver_from_string(const std::string& name) {
+  if (name == "mumps") return LinearSolver::kMumps;
+  if (name == "ldlt") return LinearSolver::kLdlt;
+  throw InputError("unknown linear solver '" + name + "' (expected mumps or ldlt)");
+}
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// Ipopt's linear-solver loader opens "libpardiso.so" by name. dcol's libdcol_pardiso, installed
+// next to libdcol and carrying that soname, is opened here first, so the loader finds it among
+// the loaded libraries instead of searching the library path.
+void load_ldlt_library() {
+  static const std::string failure = [] {
+    Dl_info info{};
+    if (dladdr(reinterpret_cast<void*>(&load_ldlt_library), &info) == 0 ||
+        info.dli_fname == nullptr) {
+      return std::string("cannot locate libdcol");
+    }
+    std::string path = info.dli_fname;
+    const std::size_t slash = path.rfind('/');
+    path = (slash == std::string::npos ? std::string(".") : path.substr(0, slash)) +
+           "/libdcol_pardiso.so";
+    if (dlopen(path.c_str(), RTLD_NOW | RTLD_GLOBAL) == nullptr) {
+      const char* reason = dlerror();
+      return "cannot open " + path + ": " + (reason != nullptr ? reason : "unknown error");
+    }
+    return std::string();
+  }();
+  if (!failure.empty()) throw InputError("linear solver 'ldlt' unavailable: " + failure);
+}
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
@@ -293,7 +328,12 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> configured_application(const SolverOpti
   const OptionSetter set(*app->Options());
   set("print_level", 0);
   set("sb", "yes");
-  set("linear_solver", "mumps");
+  if (options.linear_solver == LinearSolver::kLdlt) {
+    load_ldlt_library();
+    set("linear_solver", "pardiso");
+  } else {
+    set("linear_solver", "mumps");
+  }
   set("tol", options.tolerance);
   set("constr_viol_tol", options.constraint_tolerance);
   set("max_iter", options.max_iterations);

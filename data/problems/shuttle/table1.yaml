@@ -13,10 +13,9 @@ model:
   builtin: shuttle_min_energy
   parameters: {final_time: 100, wall: 1}
 grid: {scheme: hermite-simpson, intervals: 23}
-# This family's KKT systems are well scaled by dcol's own scaling; MUMPS's automatic scaling,
-# recomputed at every factorisation, costs about 8 % of the time and changes no iterate here.
-# (Harder starts, e.g. table1_direct.yaml's first member, need more iterations without it.)
-solver: {ipopt: {mumps_scaling: 0}}
+# dcol's KKT solver: the same iterates and optima as MUMPS here, in about two thirds of the time
+# (its fronts, tens of rows each, cost MUMPS more in overhead than in flops).
+solver: {linear_solver: ldlt}
 continuation:
   - name: free-space
     model:

@@ -39,6 +39,11 @@ inline bool succeeded(SolveStatus s) {
 using IpoptValue = std::variant<int, double, std::string>;
 using IpoptOptions = std::map<std::string, IpoptValue>;
 
+enum class LinearSolver { kMumps, kLdlt };
+const char* to_string(LinearSolver solver);
+// "mumps" or "ldlt"; throws InputError naming the accepted values otherwise.
+LinearSolver linear_solver_from_string(const std::string& name);
+
 struct SolverOptions {
   double tolerance = 1e-8;
   double constraint_tolerance = 1e-8;
@@ -46,6 +51,9 @@ struct SolverOptions {
   double max_cpu_seconds = 1e6;
   bool exact_hessian = true;  // false: Ipopt's limited-memory approximation
   bool user_scaling = true;   // use the problem's scale factors when it has them
+  // The KKT systems' solver: kMumps (Ipopt's MUMPS) or kLdlt (dcol's SparseLdlt, given to Ipopt
+  // through its loadable Pardiso interface; faster on the small fronts of collocation grids).
+  LinearSolver linear_solver = LinearSolver::kMumps;
   // Any further Ipopt option by name; the value's type selects the setter.
   IpoptOptions ipopt;
 };

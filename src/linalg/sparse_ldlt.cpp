@@ -1,0 +1,594 @@
+#include "dcol/linalg/sparse_ldlt.hpp"
+
+#include <suitesparse/amd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+extern "C" void dgemm_(const char* transa, const char* transb, const int* m, const int* n,
+                       const int* k, const double* alpha, const double* a, const int* lda,
+                       const double* b, const int* ldb, const double* beta, double* c,
+                       const int* ldc, std::size_t transa_length, std::size_t transb_length);
+
+namespace dcol::linalg {
+namespace {
+
+// Compressed columns of the lower triangle of P A Pᵀ (diagonal included), where inverse[i] is the
+// position of original index i; value[k] is the input entry each one came from.
+void permuted_lower(int n, const std::vector<int>& entry_row, const std::vector<int>& entry_column,
+                    const std::vector<int>& inverse, std::vector<int>& start, std::vector<int>& row,
+                    std::vector<int>& value) {
+  const int nnz = static_cast<int>(entry_row.size());
+  start.assign(n + 1, 0);
+  for (int k = 0; k < nnz; ++k) {
+    ++start[std::min(inverse[entry_row[k]], inverse[entry_column[k]]) + 1];
+  }
+  for (int j = 0; j < n; ++j) start[j + 1] += start[j];
+  row.resize(nnz);
+  value.resize(nnz);
+  std::vector<int> next(start.begin(), start.end() - 1);
+  for (int k = 0; k < nnz; ++k) {
+    const int a = inverse[entry_row[k]];
+    const int b = inverse[entry_column[k]];
+    const int slot = next[std::min(a, b)]++;
+    row[slot] = std::max(a, b);
+    value[slot] = k;
+  }
+}
+
+// Elimination tree of a pattern given by its lower triangle's columns (Liu's algorithm with path
+// compression, which visits the upper triangle by columns: column i holds the k < i of row i).
+std::vector<int> elimination_tree(int n, const std::vector<int>& start,
+                                  const std::vector<int>& row) {
+  std::vector<int> upper_start(n + 1, 0);
+  for (int j = 0; j < n; ++j) {
+    for (int k = start[j]; k < start[j + 1]; ++k) {
+      if (row[k] > j) ++upper_start[row[k] + 1];
+    }
+  }
+  for (int i = 0; i < n; ++i) upper_start[i + 1] += upper_start[i];
+  std::vector<int> upper_row(upper_start[n]);
+  std::vector<int> next(upper_start.begin(), upper_start.end() - 1);
+  for (int j = 0; j < n; ++j) {
+    for (int k = start[j]; k < start[j + 1]; ++k) {
+      if (row[k] > j) upper_row[next[row[k]]++] = j;
+    }
+  }
+  std::vector<int> parent(n, -1), ancestor(n, -1);
+  for (int i = 0; i < n; ++i) {
+    for (int k = upper_start[i]; k < upper_start[i + 1]; ++k) {
+      int j = upper_row[k];
+      while (j != -1 && j < i) {
+        const int up = ancestor[j];
+        ancestor[j] = i;
+        if (up == -1) parent[j] = i;
+        j = up;
+      }
+    }
+  }
+  return parent;
+}
+
+std::vector<int> postorder(int n, const std::vector<int>& parent) {
+  std::vector<int> head(n, -1), sibling(n, -1);
+  for (int j = n - 1; j >= 0; --j) {
+    if (parent[j] != -1) {
+      sibling[j] = head[parent[j]];
+      head[parent[j]] = j;
+    }
+  }
+  std::vector<int> order;
+  order.reserve(n);
+  std::vector<int> stack;
+  for (int root = 0; root < n; ++root) {
+    if (parent[root] != -1) continue;
+    stack.push_back(root);
+    while (!stack.empty()) {
+      const int j = stack.back();
+      if (head[j] != -1) {
+        const int child = head[j];
+        head[j] = sibling[child];
+        stack.push_back(child);
+      } else {
+        stack.pop_back();
+        order.push_back(j);
+      }
+    }
+  }
+  return order;
+}
+
+// Exchanges rows and columns x and y of a front whose fully summed columns are stored whole.
+void swap_symmetric(double* panel, int* index, int nf, int nfs, int x, int y) {
+  if (x == y) return;
+  const long cx = static_cast<long>(x) * nf, cy = static_cast<long>(y) * nf;
+  std::swap_ranges(panel + cx, panel + cx + nf, panel + cy);
+  for (int j = 0; j < nfs; ++j) {
+    std::swap(panel[static_cast<long>(j) * nf + x], panel[static_cast<long>(j) * nf + y]);
+  }
+  std::swap(index[x], index[y]);
+}
+
+std::vector<int> amd(int n, const int* start, const int* index) {
+  std::vector<int> order(n);
+  double control[AMD_CONTROL];
+  double info[AMD_INFO];
+  amd_defaults(control);
+  const int status = amd_order(n, start, index, order.data(), control, info);
+  if (status != AMD_OK && status != AMD_OK_BUT_JUMBLED) {
+    throw std::runtime_error("SparseLdlt: AMD ordering failed with status " +
+                             std::to_string(status));
+  }
+  return order;
+}
+
+}  // namespace
+
+void SparseLdlt::analyse(int n, const int* start, const int* index) {
+  if (n <= 0) throw std::invalid_argument("SparseLdlt: the matrix must have at least one row");
+  n_ = n;
+  analysed_ = false;
+  const int nnz = start[n];
+  entry_row_.resize(nnz);
+  entry_column_.resize(nnz);
+  for (int i = 0; i < n; ++i) {
+    for (int k = start[i]; k < start[i + 1]; ++k) {
+      if (index[k] < 0 || index[k] >= n) {
+        throw std::invalid_argument("SparseLdlt: index " + std::to_string(index[k]) +
+                                    " out of range in row " + std::to_string(i));
+      }
+      entry_row_[k] = i;
+      entry_column_[k] = index[k];
+    }
+  }
+
+  const std::vector<int> amd_order_result = amd(n, start, index);
+
+  // Postorder AMD's elimination tree so that supernodes are contiguous and children precede
+  // their parent (the contribution blocks then form a stack).
+  std::vector<int> inverse(n);
+  for (int k = 0; k < n; ++k) inverse[amd_order_result[k]] = k;
+  permuted_lower(n, entry_row_, entry_column_, inverse, column_start_, column_row_, column_value_);
+  const std::vector<int> amd_parent = elimination_tree(n, column_start_, column_row_);
+  const std::vector<int> post = postorder(n, amd_parent);
+  order_.resize(n);
+  for (int k = 0; k < n; ++k) order_[k] = amd_order_result[post[k]];
+  for (int k = 0; k < n; ++k) inverse[order_[k]] = k;
+  permuted_lower(n, entry_row_, entry_column_, inverse, column_start_, column_row_, column_value_);
+  const std::vector<int> parent = elimination_tree(n, column_start_, column_row_);
+
+  // Column structures of L (rows below the diagonal): a column's own entries and its children's
+  // structures without the children.
+  std::vector<int> child_start(n + 1, 0), child_list(n);
+  for (int j = 0; j < n; ++j) {
+    if (parent[j] != -1) ++child_start[parent[j] + 1];
+  }
+  for (int j = 0; j < n; ++j) child_start[j + 1] += child_start[j];
+  {
+    std::vector<int> next(child_start.begin(), child_start.end() - 1);
+    for (int j = 0; j < n; ++j) {
+      if (parent[j] != -1) child_list[next[parent[j]]++] = j;
+    }
+  }
+  std::vector<int> structure_start(n + 1, 0), structure;
+  std::vector<int> mark(n, -1);
+  for (int j = 0; j < n; ++j) {
+    mark[j] = j;
+    for (int k = column_start_[j]; k < column_start_[j + 1]; ++k) {
+      const int r = column_row_[k];
+      if (mark[r] != j) {
+        mark[r] = j;
+        structure.push_back(r);
+      }
+    }
+    for (int c = child_start[j]; c < child_start[j + 1]; ++c) {
+      const int child = child_list[c];
+      for (int k = structure_start[child]; k < structure_start[child + 1]; ++k) {
+        const int r = structure[k];
+        if (mark[r] != j) {
+          mark[r] = j;
+          structure.push_back(r);
+        }
+      }
+    }
+    structure_start[j + 1] = static_cast<int>(structure.size());
+  }
+
+  // Fundamental supernodes: chains of single children whose structures nest.
+  supernodes_.clear();
+  row_indices_.clear();
+  std::vector<int> supernode_of(n);
+  for (int j = 0; j < n; ++j) {
+    const int count = structure_start[j + 1] - structure_start[j];
+    const bool extends = j > 0 && parent[j - 1] == j && child_start[j + 1] - child_start[j] == 1 &&
+                         count == structure_start[j] - structure_start[j - 1] - 1;
+    if (!extends) {
+      Supernode node;
+      node.first_column = j;
+      supernodes_.push_back(node);
+    }
+    ++supernodes_.back().columns;
+    supernode_of[j] = static_cast<int>(supernodes_.size()) - 1;
+  }
+  for (Supernode& node : supernodes_) {
+    const int last = node.first_column + node.columns - 1;
+    node.rows_offset = static_cast<int>(row_indices_.size());
+    node.rows = structure_start[last + 1] - structure_start[last];
+    row_indices_.insert(row_indices_.end(), structure.begin() + structure_start[last],
+                        structure.begin() + structure_start[last + 1]);
+    node.parent = parent[last] == -1 ? -1 : supernode_of[parent[last]];
+  }
+  amalgamate(supernode_of);
+  for (const Supernode& node : supernodes_) {
+    if (node.parent != -1) ++supernodes_[node.parent].children;
+  }
+
+  local_.assign(n, -1);
+  scale_.assign(n, 1.0);
+  values_.resize(nnz);
+  work_.resize(n);
+  fronts_.resize(supernodes_.size());
+  analysed_ = true;
+}
+
+// Relaxed amalgamation: a supernode absorbs the child that ends just before it when the merged
+// front stays small or gains few explicit zeros. The fronts of KKT systems are mostly single
+// columns, and a front's fixed cost outweighs the flops on the zeros.
+void SparseLdlt::amalgamate(const std::vector<int>& /*supernode_of*/) {
+  std::vector<Supernode> merged;
+  std::vector<long> zeros;
+  std::vector<int> new_id(supernodes_.size());
+  for (int s = 0; s < static_cast<int>(supernodes_.size()); ++s) {
+    Supernode node = supernodes_[s];
+    long node_zeros = 0;
+    while (!merged.empty()) {
+      const Supernode& child = merged.back();
+      if (child.parent != s || child.first_column + child.columns != node.first_column) break;
+      const int columns = child.columns + node.columns;
+      const long extra = static_cast<long>(child.columns) * (node.columns + node.rows - child.rows);
+      const long entries =
+          static_cast<long>(columns) * (columns + 1) / 2 + static_cast<long>(columns) * node.rows;
+      const double fraction = static_cast<double>(zeros.back() + node_zeros + extra) / entries;
+      if (!(columns <= 8 || (columns <= 32 && fraction < 0.3) || fraction < 0.05)) break;
+      node.first_column = child.first_column;
+      node.columns = columns;
+      node_zeros += zeros.back() + extra;
+      merged.pop_back();
+      zeros.pop_back();
+    }
+    merged.push_back(node);
+    zeros.push_back(node_zeros);
+    new_id[s] = static_cast<int>(merged.size()) - 1;
+  }
+  for (Supernode& node : merged) {
+    if (node.parent != -1) node.parent = new_id[node.parent];
+  }
+  supernodes_ = std::move(merged);
+}
+
+SparseLdlt::Status SparseLdlt::factorise(const double* values) {
+  if (!analysed_) return Status::kNotAnalysed;
+  const int nnz = static_cast<int>(entry_row_.size());
+  std::fill(scale_.begin(), scale_.end(), 1.0);
+  std::vector<double>& largest = work_;
+  for (int pass = 0; pass < options_.scaling_passes; ++pass) {
+    std::fill(largest.begin(), largest.end(), 0.0);
+    for (int k = 0; k < nnz; ++k) {
+      const int r = entry_row_[k];
+      const int c = entry_column_[k];
+      const double v = std::abs(values[k]) * scale_[r] * scale_[c];
+      largest[r] = std::max(largest[r], v);
+      largest[c] = std::max(largest[c], v);
+    }
+    for (int i = 0; i < n_; ++i) {
+      if (largest[i] > 0.0 && std::isfinite(largest[i])) scale_[i] /= std::sqrt(largest[i]);
+    }
+  }
+  for (int k = 0; k < nnz; ++k) {
+    values_[k] = values[k] * scale_[entry_row_[k]] * scale_[entry_column_[k]];
+    if (!std::isfinite(values_[k])) return Status::kSingular;
+  }
+
+  positive_ = negative_ = delayed_ = two_by_two_ = 0;
+  factor_.clear();
+  front_index_.clear();
+  pivots_.clear();
+  stack_.clear();
+  stack_values_.clear();
+  stack_index_.clear();
+  for (int s = 0; s < static_cast<int>(supernodes_.size()); ++s) {
+    const Status status = factor_front(s, supernodes_[s].parent == -1);
+    if (status != Status::kSuccess) return status;
+  }
+  return Status::kSuccess;
+}
+
+SparseLdlt::Status SparseLdlt::factor_front(int s, bool root) {
+  const Supernode& node = supernodes_[s];
+  const int first_child = static_cast<int>(stack_.size()) - node.children;
+  int delayed_in = 0;
+  for (int c = first_child; c < static_cast<int>(stack_.size()); ++c) {
+    delayed_in += stack_[c].delayed;
+  }
+  const int nfs = delayed_in + node.columns;
+  const int nr = node.rows;
+  const int nf = nfs + nr;
+
+  Front& front = fronts_[s];
+  front.size = nf;
+  front.index_offset = static_cast<int>(front_index_.size());
+  for (int c = first_child; c < static_cast<int>(stack_.size()); ++c) {
+    const int* delayed = stack_index_.data() + stack_[c].index_offset;
+    front_index_.insert(front_index_.end(), delayed, delayed + stack_[c].delayed);
+  }
+  for (int j = 0; j < node.columns; ++j) front_index_.push_back(node.first_column + j);
+  front_index_.insert(front_index_.end(), row_indices_.begin() + node.rows_offset,
+                      row_indices_.begin() + node.rows_offset + nr);
+  int* index = front_index_.data() + front.index_offset;
+  for (int p = 0; p < nf; ++p) local_[index[p]] = p;
+
+  // The front, nf x nf by columns, assembled into its lower triangle (in front order); the fully
+  // summed columns are then completed to whole columns for the pivot search.
+  front_.assign(static_cast<size_t>(nf) * nf, 0.0);
+  double* f = front_.data();
+  auto add = [f, nf](int la, int lb, double v) {
+    f[static_cast<long>(std::min(la, lb)) * nf + std::max(la, lb)] += v;
+  };
+  for (int j = node.first_column; j < node.first_column + node.columns; ++j) {
+    const int lj = local_[j];
+    for (int k = column_start_[j]; k < column_start_[j + 1]; ++k) {
+      add(local_[column_row_[k]], lj, values_[column_value_[k]]);
+    }
+  }
+  for (int c = first_child; c < static_cast<int>(stack_.size()); ++c) {
+    const Contribution& child = stack_[c];
+    const int* rows = stack_index_.data() + child.index_offset;
+    const double* v = stack_values_.data() + child.values_offset;
+    child_map_.resize(child.size);
+    for (int a = 0; a < child.size; ++a) child_map_[a] = local_[rows[a]];
+    for (int b = 0; b < child.size; ++b) {
+      const int lb = child_map_[b];
+      for (int a = b; a < child.size; ++a) add(child_map_[a], lb, *v++);
+    }
+  }
+  if (first_child < static_cast<int>(stack_.size())) {
+    stack_values_.resize(stack_[first_child].values_offset);
+    stack_index_.resize(stack_[first_child].index_offset);
+    stack_.resize(first_child);
+  }
+  for (int p = 0; p < nf; ++p) local_[index[p]] = -1;
+  for (int j = 1; j < nfs; ++j) {
+    for (int i = 0; i < j; ++i) f[static_cast<long>(j) * nf + i] = f[static_cast<long>(i) * nf + j];
+  }
+
+  front.pivot_offset = static_cast<int>(pivots_.size());
+  weighted_.assign(static_cast<size_t>(nr) * nfs, 0.0);
+  int eliminated = eliminate(f, index, nf, nfs, 0, false);
+  if (root && eliminated < nfs) eliminated = eliminate(f, index, nf, nfs, eliminated, true);
+  if (root && eliminated < nfs) return Status::kSingular;
+  front.eliminated = eliminated;
+  delayed_ += nfs - eliminated;
+
+  // The update of the rows below: C -= L_R (L_R D)ᵀ (BLAS; its upper triangle is not used).
+  if (nr > 0 && eliminated > 0) {
+    const double minus_one = -1.0, one = 1.0;
+    dgemm_("N", "T", &nr, &nr, &eliminated, &minus_one, f + nfs, &nf, weighted_.data(), &nr, &one,
+           f + static_cast<long>(nfs) * nf + nfs, &nf, 1, 1);
+  }
+
+  front.values_offset = static_cast<long>(factor_.size());
+  factor_.insert(factor_.end(), f, f + static_cast<long>(nf) * eliminated);
+
+  if (node.parent != -1) {
+    Contribution out;
+    out.size = nf - eliminated;
+    out.delayed = nfs - eliminated;
+    out.values_offset = static_cast<long>(stack_values_.size());
+    out.index_offset = static_cast<int>(stack_index_.size());
+    index = front_index_.data() + front.index_offset;
+    stack_index_.insert(stack_index_.end(), index + eliminated, index + nf);
+    stack_values_.resize(stack_values_.size() + static_cast<size_t>(out.size) * (out.size + 1) / 2);
+    double* packed = stack_values_.data() + out.values_offset;
+    for (int b = eliminated; b < nf; ++b) {
+      const double* column = f + static_cast<long>(b) * nf;
+      packed = std::copy(column + b, column + nf, packed);
+    }
+    stack_.push_back(out);
+  }
+  return Status::kSuccess;
+}
+
+int SparseLdlt::eliminate(double* panel, int* index, int nf, int nfs, int k, bool force) {
+  const double u = options_.pivot_threshold;
+  const double tiny = options_.singular_tolerance;
+  const int nr = nf - nfs;
+  auto column = [&](int j) { return panel + static_cast<long>(j) * nf; };
+  while (k < nfs) {
+    // Candidates in order; the first that passes the threshold test is taken. When forced (a
+    // root, where nothing can be delayed), the most stable one is.
+    int pivot = -1, partner = -1;
+    double best_ratio = 0.0;
+    for (int cand = k; cand < nfs && (force || pivot == -1); ++cand) {
+      const double* c = column(cand);
+      const double diagonal = std::abs(c[cand]);
+      double gamma = 0.0, largest_summed = 0.0;
+      int other = -1;
+      for (int i = k; i < nf; ++i) {
+        if (i == cand) continue;
+        const double v = std::abs(c[i]);
+        gamma = std::max(gamma, v);
+        if (i < nfs && v > largest_summed) {
+          largest_summed = v;
+          other = i;
+        }
+      }
+      if (diagonal > tiny) {
+        const double ratio = gamma > 0.0 ? diagonal / gamma : 1e300;
+        if (!force && ratio >= u) {
+          pivot = cand;
+          break;
+        }
+        if (force && ratio > best_ratio) {
+          best_ratio = ratio;
+          pivot = cand;
+          partner = -1;
+        }
+      }
+      if (other == -1) continue;
+      const double* o = column(other);
+      double gamma_c = 0.0, gamma_o = 0.0;
+      for (int i = k; i < nf; ++i) {
+        if (i == cand || i == other) continue;
+        gamma_c = std::max(gamma_c, std::abs(c[i]));
+        gamma_o = std::max(gamma_o, std::abs(o[i]));
+      }
+      const double a = c[cand], b = c[other], d = o[other];
+      const double det = a * d - b * b;
+      if (!(std::abs(det) > tiny * (std::abs(a * d) + b * b))) continue;
+      const double growth = std::max(std::abs(d) * gamma_c + std::abs(b) * gamma_o,
+                                     std::abs(b) * gamma_c + std::abs(a) * gamma_o);
+      const double ratio = growth > 0.0 ? std::abs(det) / growth : 1e300;
+      if (!force && ratio >= u) {
+        pivot = cand;
+        partner = other;
+        break;
+      }
+      if (force && ratio > best_ratio) {
+        best_ratio = ratio;
+        pivot = cand;
+        partner = other;
+      }
+    }
+    if (pivot == -1) return k;
+
+    swap_symmetric(panel, index, nf, nfs, k, pivot);
+    if (partner != -1) {
+      if (partner == k) partner = pivot;
+      swap_symmetric(panel, index, nf, nfs, k + 1, partner);
+    }
+    double* c0 = column(k);
+    if (partner == -1) {
+      const double d = c0[k];
+      for (int j = k + 1; j < nfs; ++j) {
+        const double f = c0[j] / d;
+        if (f == 0.0) continue;
+        double* cj = column(j);
+        for (int i = k + 1; i < nf; ++i) cj[i] -= c0[i] * f;
+      }
+      std::copy(c0 + nfs, c0 + nf, weighted_.begin() + static_cast<long>(k) * nr);
+      for (int i = k + 1; i < nf; ++i) c0[i] /= d;
+      pivots_.push_back({d, 0.0, 0.0, 1});
+      (d > 0.0 ? positive_ : negative_) += 1;
+      k += 1;
+    } else {
+      double* c1 = column(k + 1);
+      const double a = c0[k], b = c0[k + 1], d = c1[k + 1];
+      const double det = a * d - b * b;
+      for (int j = k + 2; j < nfs; ++j) {
+        const double l0 = (c0[j] * d - c1[j] * b) / det;
+        const double l1 = (c1[j] * a - c0[j] * b) / det;
+        double* cj = column(j);
+        for (int i = k + 2; i < nf; ++i) cj[i] -= c0[i] * l0 + c1[i] * l1;
+      }
+      std::copy(c0 + nfs, c0 + nf, weighted_.begin() + static_cast<long>(k) * nr);
+      std::copy(c1 + nfs, c1 + nf, weighted_.begin() + static_cast<long>(k + 1) * nr);
+      for (int i = k + 2; i < nf; ++i) {
+        const double x0 = c0[i], x1 = c1[i];
+        c0[i] = (x0 * d - x1 * b) / det;
+        c1[i] = (x1 * a - x0 * b) / det;
+      }
+      c0[k + 1] = 0.0;
+      pivots_.push_back({a, b, d, 2});
+      pivots_.push_back({0.0, 0.0, 0.0, 0});
+      if (det < 0.0) {
+        ++positive_;
+        ++negative_;
+      } else {
+        (a > 0.0 ? positive_ : negative_) += 2;
+      }
+      ++two_by_two_;
+      k += 2;
+    }
+  }
+  return k;
+}
+
+void SparseLdlt::solve(double* rhs) const {
+  double* w = work_.data();
+  for (int k = 0; k < n_; ++k) w[k] = scale_[order_[k]] * rhs[order_[k]];
+  const int fronts = static_cast<int>(fronts_.size());
+  for (int s = 0; s < fronts; ++s) {
+    const Front& f = fronts_[s];
+    const int* index = front_index_.data() + f.index_offset;
+    const double* l = factor_.data() + f.values_offset;
+    const Pivot* piv = pivots_.data() + f.pivot_offset;
+    const int nf = f.size;
+    for (int k = 0; k < f.eliminated; ++k) {
+      const double* c0 = l + static_cast<long>(k) * nf;
+      if (piv[k].size == 1) {
+        const double y = w[index[k]];
+        if (y == 0.0) continue;
+        for (int i = k + 1; i < nf; ++i) w[index[i]] -= c0[i] * y;
+      } else {
+        const double* c1 = c0 + nf;
+        const double y0 = w[index[k]], y1 = w[index[k + 1]];
+        for (int i = k + 2; i < nf; ++i) w[index[i]] -= c0[i] * y0 + c1[i] * y1;
+        ++k;
+      }
+    }
+    for (int k = 0; k < f.eliminated; ++k) {
+      if (piv[k].size == 1) {
+        w[index[k]] /= piv[k].d;
+      } else {
+        const double a = piv[k].d, b = piv[k].offdiagonal, d = piv[k].second;
+        const double det = a * d - b * b;
+        const double y0 = w[index[k]], y1 = w[index[k + 1]];
+        w[index[k]] = (y0 * d - y1 * b) / det;
+        w[index[k + 1]] = (y1 * a - y0 * b) / det;
+        ++k;
+      }
+    }
+  }
+  for (int s = fronts - 1; s >= 0; --s) {
+    const Front& f = fronts_[s];
+    const int* index = front_index_.data() + f.index_offset;
+    const double* l = factor_.data() + f.values_offset;
+    const Pivot* piv = pivots_.data() + f.pivot_offset;
+    const int nf = f.size;
+    for (int k = f.eliminated - 1; k >= 0; --k) {
+      if (piv[k].size == 0) {
+        const double* c0 = l + static_cast<long>(k - 1) * nf;
+        const double* c1 = c0 + nf;
+        double s0 = 0.0, s1 = 0.0;
+        for (int i = k + 1; i < nf; ++i) {
+          s0 += c0[i] * w[index[i]];
+          s1 += c1[i] * w[index[i]];
+        }
+        w[index[k - 1]] -= s0;
+        w[index[k]] -= s1;
+        --k;
+      } else {
+        const double* c0 = l + static_cast<long>(k) * nf;
+        double s0 = 0.0;
+        for (int i = k + 1; i < nf; ++i) s0 += c0[i] * w[index[i]];
+        w[index[k]] -= s0;
+      }
+    }
+  }
+  for (int k = 0; k < n_; ++k) rhs[order_[k]] = scale_[order_[k]] * w[k];
+}
+
+long SparseLdlt::factor_entries() const {
+  long entries = 0;
+  for (const Front& f : fronts_) {
+    entries += static_cast<long>(f.size) * f.eliminated -
+               static_cast<long>(f.eliminated) * (f.eliminated - 1) / 2;
+  }
+  return entries;
+}
+
+}  // namespace dcol::linalg

@@ -18,3 +18,12 @@ add_executable(shuttle_table shuttle_table.cpp)
 target_link_libraries(shuttle_table PRIVATE dcol dcol_warnings)
 add_executable(bench_ad bench_ad.cpp)
 target_link_libraries(bench_ad PRIVATE dcol dcol_warnings benchmark::benchmark)
+# dcol's SparseLdlt against MUMPS (called directly) on the shuttle's KKT systems.
+find_library(DCOL_DMUMPS_SEQ dmumps_seq)
+find_path(DCOL_MUMPS_SEQ_INCLUDE mpi.h PATH_SUFFIXES mumps_seq)
+if(DCOL_DMUMPS_SEQ AND DCOL_MUMPS_SEQ_INCLUDE)
+  add_executable(bench_kkt bench_kkt.cpp)
+  target_include_directories(bench_kkt PRIVATE ${DCOL_MUMPS_SEQ_INCLUDE})
+  target_link_libraries(bench_kkt PRIVATE dcol dcol_warnings benchmark::benchmark
+                        ${DCOL_DMUMPS_SEQ})
+endif()

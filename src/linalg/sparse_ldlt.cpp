@@ -14,6 +14,17 @@ extern "C" void dgemm_(const char* transa, const char* transb, const int* m, con
                        const double* b, const int* ldb, const double* beta, double* c,
                        const int* ldc, std::size_t transa_length, std::size_t transb_length);
 
+// The pivoting loops in AVX2 and AVX-512 variants too, chosen when the library loads. Without
+// reassociation the variants compute the same results, only wider.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define DCOL_VECTOR_CLONES \
+  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#define DCOL_ALWAYS_INLINE __attribute__((always_inline))
+#else
+#define DCOL_VECTOR_CLONES
+#define DCOL_ALWAYS_INLINE
+#endif
+
 namespace dcol::linalg {
 namespace {
 
@@ -103,8 +114,9 @@ std::vector<int> postorder(int n, const std::vector<int>& parent) {
 }
 
 // Exchanges rows and columns x and y of a front whose fully summed columns are stored whole.
-void swap_symmetric(double* panel, int* index, int nf, int nfs, int x, int y) {
+void swap_symmetric(double* panel, int* index, int* flags, int nf, int nfs, int x, int y) {
   if (x == y) return;
+  std::swap(flags[x], flags[y]);
   const long cx = static_cast<long>(x) * nf, cy = static_cast<long>(y) * nf;
   std::swap_ranges(panel + cx, panel + cx + nf, panel + cy);
   for (int j = 0; j < nfs; ++j) {
@@ -126,6 +138,17 @@ std::vector<int> amd(int n, const int* start, const int* index) {
   return order;
 }
 
+// max |x[i]|, in four independent lanes (max is exact in any order, so this vectorises).
+DCOL_ALWAYS_INLINE inline double largest_magnitude(const double* x, int n) {
+  double m[4] = {0.0, 0.0, 0.0, 0.0};
+  int i = 0;
+  for (; i + 4 <= n; i += 4) {
+    for (int lane = 0; lane < 4; ++lane) m[lane] = std::max(m[lane], std::abs(x[i + lane]));
+  }
+  for (; i < n; ++i) m[0] = std::max(m[0], std::abs(x[i]));
+  return std::max(std::max(m[0], m[1]), std::max(m[2], m[3]));
+}
+
 }  // namespace
 
 void SparseLdlt::analyse(int n, const int* start, const int* index) {
@@ -133,6 +156,7 @@ void SparseLdlt::analyse(int n, const int* start, const int* index) {
   n_ = n;
   analysed_ = false;
   const int nnz = start[n];
+  input_start_.assign(start, start + n + 1);
   entry_row_.resize(nnz);
   entry_column_.resize(nnz);
   for (int i = 0; i < n; ++i) {
@@ -222,7 +246,7 @@ void SparseLdlt::analyse(int n, const int* start, const int* index) {
                         structure.begin() + structure_start[last + 1]);
     node.parent = parent[last] == -1 ? -1 : supernode_of[parent[last]];
   }
-  amalgamate(supernode_of);
+  amalgamate();
   for (const Supernode& node : supernodes_) {
     if (node.parent != -1) ++supernodes_[node.parent].children;
   }
@@ -235,62 +259,128 @@ void SparseLdlt::analyse(int n, const int* start, const int* index) {
   analysed_ = true;
 }
 
-// Relaxed amalgamation: a supernode absorbs the child that ends just before it when the merged
-// front stays small or gains few explicit zeros. The fronts of KKT systems are mostly single
-// columns, and a front's fixed cost outweighs the flops on the zeros.
-void SparseLdlt::amalgamate(const std::vector<int>& /*supernode_of*/) {
-  std::vector<Supernode> merged;
-  std::vector<long> zeros;
-  std::vector<int> new_id(supernodes_.size());
-  for (int s = 0; s < static_cast<int>(supernodes_.size()); ++s) {
-    Supernode node = supernodes_[s];
-    long node_zeros = 0;
-    while (!merged.empty()) {
-      const Supernode& child = merged.back();
-      if (child.parent != s || child.first_column + child.columns != node.first_column) break;
-      const int columns = child.columns + node.columns;
-      const long extra = static_cast<long>(child.columns) * (node.columns + node.rows - child.rows);
-      const long entries =
-          static_cast<long>(columns) * (columns + 1) / 2 + static_cast<long>(columns) * node.rows;
-      const double fraction = static_cast<double>(zeros.back() + node_zeros + extra) / entries;
-      if (!(columns <= 8 || (columns <= 32 && fraction < 0.3) || fraction < 0.05)) break;
-      node.first_column = child.first_column;
-      node.columns = columns;
-      node_zeros += zeros.back() + extra;
-      merged.pop_back();
-      zeros.pop_back();
-    }
-    merged.push_back(node);
-    zeros.push_back(node_zeros);
-    new_id[s] = static_cast<int>(merged.size()) - 1;
+// Relaxed amalgamation: a supernode absorbs a child (or a child's child, once that child is
+// absorbed) when the merged front stays small or gains few explicit zeros. The fronts of KKT
+// systems are mostly single columns, where a front's fixed cost outweighs the flops on the zeros.
+// The columns are then renumbered so that every merged supernode's are contiguous: an order
+// that still eliminates children before parents has the same factor structure.
+void SparseLdlt::amalgamate() {
+  const int count = static_cast<int>(supernodes_.size());
+  std::vector<std::vector<int>> children(count), members(count);
+  for (int s = 0; s < count; ++s) {
+    if (supernodes_[s].parent != -1) children[supernodes_[s].parent].push_back(s);
   }
-  for (Supernode& node : merged) {
+  std::vector<int> columns(count);
+  std::vector<double> entries(count);  // the nonzeros a supernode's columns would have alone
+  auto triangle = [](double c) { return c * (c + 1.0) / 2.0; };
+  for (int s = 0; s < count; ++s) {
+    columns[s] = supernodes_[s].columns;
+    entries[s] = triangle(columns[s]) + static_cast<double>(columns[s]) * supernodes_[s].rows;
+  }
+  std::vector<int> kept;
+  for (int p = 0; p < count; ++p) {  // children before parents
+    const double rows = supernodes_[p].rows;
+    std::vector<int>& work = children[p];
+    kept.clear();
+    for (std::size_t i = 0; i < work.size(); ++i) {
+      const int c = work[i];
+      const int merged = columns[p] + columns[c];
+      const double merged_entries = triangle(merged) + merged * rows;
+      const double zeros = 1.0 - (entries[p] + entries[c]) / merged_entries;
+      if (merged <= 8 || (merged <= 32 && zeros < 0.3) || zeros < 0.05) {
+        columns[p] = merged;
+        entries[p] += entries[c];
+        // Before the members so far: c's absorbed children come later in the work list.
+        members[p].insert(members[p].begin(), members[c].begin(), members[c].end());
+        members[c].clear();
+        work.insert(work.end(), children[c].begin(), children[c].end());
+        children[c].clear();
+      } else {
+        kept.push_back(c);
+      }
+    }
+    work = kept;
+    members[p].push_back(p);
+  }
+
+  // The merged tree in postorder; each node's columns: its absorbed members', then its own.
+  std::vector<int> column_order;
+  column_order.reserve(n_);
+  std::vector<Supernode> merged_nodes;
+  std::vector<int> new_id(count, -1);
+  std::vector<std::pair<int, std::size_t>> stack;
+  for (int root = 0; root < count; ++root) {
+    if (supernodes_[root].parent != -1) continue;
+    stack.emplace_back(root, 0);
+    while (!stack.empty()) {
+      auto& [p, next] = stack.back();
+      if (next < children[p].size()) {
+        const int c = children[p][next++];
+        stack.emplace_back(c, 0);
+        continue;
+      }
+      Supernode node;
+      node.first_column = static_cast<int>(column_order.size());
+      node.columns = columns[p];
+      node.rows_offset = supernodes_[p].rows_offset;
+      node.rows = supernodes_[p].rows;
+      node.parent = supernodes_[p].parent;  // an old id, mapped below
+      for (const int m : members[p]) {
+        for (int j = 0; j < supernodes_[m].columns; ++j) {
+          column_order.push_back(supernodes_[m].first_column + j);
+        }
+      }
+      for (const int m : members[p]) new_id[m] = static_cast<int>(merged_nodes.size());
+      merged_nodes.push_back(node);
+      stack.pop_back();
+    }
+  }
+  std::vector<int> position(n_);
+  for (int k = 0; k < n_; ++k) position[column_order[k]] = k;
+  for (Supernode& node : merged_nodes) {
     if (node.parent != -1) node.parent = new_id[node.parent];
   }
-  supernodes_ = std::move(merged);
+  for (int& r : row_indices_) r = position[r];
+  std::vector<int> order(n_);
+  for (int k = 0; k < n_; ++k) order[k] = order_[column_order[k]];
+  order_ = std::move(order);
+  std::vector<int> inverse(n_);
+  for (int k = 0; k < n_; ++k) inverse[order_[k]] = k;
+  permuted_lower(n_, entry_row_, entry_column_, inverse, column_start_, column_row_, column_value_);
+  supernodes_ = std::move(merged_nodes);
 }
 
-SparseLdlt::Status SparseLdlt::factorise(const double* values) {
+DCOL_VECTOR_CLONES SparseLdlt::Status SparseLdlt::factorise(const double* values) {
   if (!analysed_) return Status::kNotAnalysed;
-  const int nnz = static_cast<int>(entry_row_.size());
-  std::fill(scale_.begin(), scale_.end(), 1.0);
-  std::vector<double>& largest = work_;
+  const int nnz = static_cast<int>(entry_column_.size());
+  bool finite = true;
+  for (int k = 0; k < nnz; ++k) finite &= std::isfinite(values[k]);
+  if (!finite) return Status::kSingular;
+  const int* start = input_start_.data();
+  const int* column = entry_column_.data();
+  double* scale = scale_.data();
+  double* largest = work_.data();
+  std::fill(scale, scale + n_, 1.0);
   for (int pass = 0; pass < options_.scaling_passes; ++pass) {
-    std::fill(largest.begin(), largest.end(), 0.0);
-    for (int k = 0; k < nnz; ++k) {
-      const int r = entry_row_[k];
-      const int c = entry_column_[k];
-      const double v = std::abs(values[k]) * scale_[r] * scale_[c];
-      largest[r] = std::max(largest[r], v);
-      largest[c] = std::max(largest[c], v);
+    std::fill(largest, largest + n_, 0.0);
+    for (int i = 0; i < n_; ++i) {
+      const double si = scale[i];
+      double row_largest = largest[i];
+      for (int k = start[i]; k < start[i + 1]; ++k) {
+        const int c = column[k];
+        const double v = std::abs(values[k]) * si * scale[c];
+        row_largest = std::max(row_largest, v);
+        largest[c] = std::max(largest[c], v);
+      }
+      largest[i] = std::max(largest[i], row_largest);
     }
     for (int i = 0; i < n_; ++i) {
-      if (largest[i] > 0.0 && std::isfinite(largest[i])) scale_[i] /= std::sqrt(largest[i]);
+      if (largest[i] > 0.0 && largest[i] < 1e300) scale[i] /= std::sqrt(largest[i]);
     }
   }
-  for (int k = 0; k < nnz; ++k) {
-    values_[k] = values[k] * scale_[entry_row_[k]] * scale_[entry_column_[k]];
-    if (!std::isfinite(values_[k])) return Status::kSingular;
+  for (int i = 0; i < n_; ++i) {
+    const double si = scale[i];
+    for (int k = start[i]; k < start[i + 1]; ++k) values_[k] = values[k] * si * scale[column[k]];
   }
 
   positive_ = negative_ = delayed_ = two_by_two_ = 0;
@@ -307,7 +397,7 @@ SparseLdlt::Status SparseLdlt::factorise(const double* values) {
   return Status::kSuccess;
 }
 
-SparseLdlt::Status SparseLdlt::factor_front(int s, bool root) {
+DCOL_VECTOR_CLONES SparseLdlt::Status SparseLdlt::factor_front(int s, bool root) {
   const Supernode& node = supernodes_[s];
   const int first_child = static_cast<int>(stack_.size()) - node.children;
   int delayed_in = 0;
@@ -380,6 +470,7 @@ SparseLdlt::Status SparseLdlt::factor_front(int s, bool root) {
            f + static_cast<long>(nfs) * nf + nfs, &nf, 1, 1);
   }
 
+  if (static_cast<int>(front_work_.size()) < nf) front_work_.resize(nf);
   front.values_offset = static_cast<long>(factor_.size());
   factor_.insert(factor_.end(), f, f + static_cast<long>(nf) * eliminated);
 
@@ -402,85 +493,103 @@ SparseLdlt::Status SparseLdlt::factor_front(int s, bool root) {
   return Status::kSuccess;
 }
 
-int SparseLdlt::eliminate(double* panel, int* index, int nf, int nfs, int k, bool force) {
+DCOL_VECTOR_CLONES int SparseLdlt::eliminate(double* panel, int* index, int nf, int nfs, int k,
+                                             bool force) {
   const double u = options_.pivot_threshold;
   const double tiny = options_.singular_tolerance;
   const int nr = nf - nfs;
   auto column = [&](int j) { return panel + static_cast<long>(j) * nf; };
-  while (k < nfs) {
-    // Candidates in order; the first that passes the threshold test is taken. When forced (a
-    // root, where nothing can be delayed), the most stable one is.
+  struct Candidate {
+    double ratio = 0.0;  // stability: |pivot| over the growth it allows (>= u to accept)
+    int partner = -1;    // the 2x2 block's second column, or -1 for a 1x1 pivot
+  };
+  // The 1x1 pivot at cand, and if that fails the 2x2 one with cand's largest fully summed entry.
+  auto evaluate = [&](int cand) {
+    const double* c = column(cand);
+    const double diagonal = std::abs(c[cand]);
+    double largest_summed = 0.0;
+    int other = -1;
+    for (int i = k; i < nfs; ++i) {
+      const double v = std::abs(c[i]);
+      if (i != cand && v > largest_summed) {
+        largest_summed = v;
+        other = i;
+      }
+    }
+    const double gamma = std::max(largest_summed, largest_magnitude(c + nfs, nr));
+    Candidate best;
+    if (diagonal > tiny) {
+      best.ratio = gamma > 0.0 ? diagonal / gamma : 1e300;
+      if (best.ratio >= u) return best;
+    }
+    if (other == -1) return best;
+    const double* o = column(other);
+    double gamma_c = largest_magnitude(c + nfs, nr), gamma_o = largest_magnitude(o + nfs, nr);
+    for (int i = k; i < nfs; ++i) {
+      if (i == cand || i == other) continue;
+      gamma_c = std::max(gamma_c, std::abs(c[i]));
+      gamma_o = std::max(gamma_o, std::abs(o[i]));
+    }
+    const double a = c[cand], b = c[other], d = o[other];
+    const double det = a * d - b * b;
+    if (!(std::abs(det) > tiny * (std::abs(a * d) + b * b))) return best;
+    const double growth = std::max(std::abs(d) * gamma_c + std::abs(b) * gamma_o,
+                                   std::abs(b) * gamma_c + std::abs(a) * gamma_o);
+    const double ratio = growth > 0.0 ? std::abs(det) / growth : 1e300;
+    if (ratio > best.ratio) best = {ratio, other};
+    return best;
+  };
+  if (k == 0) failed_at_.assign(nfs, -1);
+  for (int step = 0; k < nfs; ++step) {
+    // The first candidate that passes the threshold test is taken, trying first those that have
+    // not failed before in this front (a constraint column whose partner variables are still
+    // outside the front fails until the front ends). When forced (a root, where nothing can be
+    // delayed), the most stable one is.
     int pivot = -1, partner = -1;
-    double best_ratio = 0.0;
-    for (int cand = k; cand < nfs && (force || pivot == -1); ++cand) {
-      const double* c = column(cand);
-      const double diagonal = std::abs(c[cand]);
-      double gamma = 0.0, largest_summed = 0.0;
-      int other = -1;
-      for (int i = k; i < nf; ++i) {
-        if (i == cand) continue;
-        const double v = std::abs(c[i]);
-        gamma = std::max(gamma, v);
-        if (i < nfs && v > largest_summed) {
-          largest_summed = v;
-          other = i;
+    if (!force) {
+      for (int pass = 0; pass < 2 && pivot == -1; ++pass) {
+        for (int cand = k; cand < nfs; ++cand) {
+          const int failed = failed_at_[cand];
+          if (pass == 0 ? failed != -1 : (failed == -1 || failed == step)) continue;
+          const Candidate c = evaluate(cand);
+          if (c.ratio >= u) {
+            pivot = cand;
+            partner = c.partner;
+            break;
+          }
+          failed_at_[cand] = step;
         }
       }
-      if (diagonal > tiny) {
-        const double ratio = gamma > 0.0 ? diagonal / gamma : 1e300;
-        if (!force && ratio >= u) {
+    } else {
+      double best_ratio = 0.0;
+      for (int cand = k; cand < nfs; ++cand) {
+        const Candidate c = evaluate(cand);
+        if (c.ratio > best_ratio) {
+          best_ratio = c.ratio;
           pivot = cand;
-          break;
+          partner = c.partner;
         }
-        if (force && ratio > best_ratio) {
-          best_ratio = ratio;
-          pivot = cand;
-          partner = -1;
-        }
-      }
-      if (other == -1) continue;
-      const double* o = column(other);
-      double gamma_c = 0.0, gamma_o = 0.0;
-      for (int i = k; i < nf; ++i) {
-        if (i == cand || i == other) continue;
-        gamma_c = std::max(gamma_c, std::abs(c[i]));
-        gamma_o = std::max(gamma_o, std::abs(o[i]));
-      }
-      const double a = c[cand], b = c[other], d = o[other];
-      const double det = a * d - b * b;
-      if (!(std::abs(det) > tiny * (std::abs(a * d) + b * b))) continue;
-      const double growth = std::max(std::abs(d) * gamma_c + std::abs(b) * gamma_o,
-                                     std::abs(b) * gamma_c + std::abs(a) * gamma_o);
-      const double ratio = growth > 0.0 ? std::abs(det) / growth : 1e300;
-      if (!force && ratio >= u) {
-        pivot = cand;
-        partner = other;
-        break;
-      }
-      if (force && ratio > best_ratio) {
-        best_ratio = ratio;
-        pivot = cand;
-        partner = other;
       }
     }
     if (pivot == -1) return k;
 
-    swap_symmetric(panel, index, nf, nfs, k, pivot);
+    swap_symmetric(panel, index, failed_at_.data(), nf, nfs, k, pivot);
     if (partner != -1) {
       if (partner == k) partner = pivot;
-      swap_symmetric(panel, index, nf, nfs, k + 1, partner);
+      swap_symmetric(panel, index, failed_at_.data(), nf, nfs, k + 1, partner);
     }
     double* c0 = column(k);
     if (partner == -1) {
       const double d = c0[k];
+      const double inverse = 1.0 / d;
       for (int j = k + 1; j < nfs; ++j) {
-        const double f = c0[j] / d;
+        const double f = c0[j] * inverse;
         if (f == 0.0) continue;
         double* cj = column(j);
         for (int i = k + 1; i < nf; ++i) cj[i] -= c0[i] * f;
       }
       std::copy(c0 + nfs, c0 + nf, weighted_.begin() + static_cast<long>(k) * nr);
-      for (int i = k + 1; i < nf; ++i) c0[i] /= d;
+      for (int i = k + 1; i < nf; ++i) c0[i] *= inverse;
       pivots_.push_back({d, 0.0, 0.0, 1});
       (d > 0.0 ? positive_ : negative_) += 1;
       k += 1;
@@ -517,9 +626,11 @@ int SparseLdlt::eliminate(double* panel, int* index, int nf, int nfs, int k, boo
   return k;
 }
 
-void SparseLdlt::solve(double* rhs) const {
+DCOL_VECTOR_CLONES void SparseLdlt::solve(double* rhs) const {
   double* w = work_.data();
   for (int k = 0; k < n_; ++k) w[k] = scale_[order_[k]] * rhs[order_[k]];
+  // Each front works on its rows gathered into y, contiguous.
+  double* y = front_work_.data();
   const int fronts = static_cast<int>(fronts_.size());
   for (int s = 0; s < fronts; ++s) {
     const Front& f = fronts_[s];
@@ -527,31 +638,32 @@ void SparseLdlt::solve(double* rhs) const {
     const double* l = factor_.data() + f.values_offset;
     const Pivot* piv = pivots_.data() + f.pivot_offset;
     const int nf = f.size;
+    for (int i = 0; i < nf; ++i) y[i] = w[index[i]];
     for (int k = 0; k < f.eliminated; ++k) {
       const double* c0 = l + static_cast<long>(k) * nf;
       if (piv[k].size == 1) {
-        const double y = w[index[k]];
-        if (y == 0.0) continue;
-        for (int i = k + 1; i < nf; ++i) w[index[i]] -= c0[i] * y;
+        const double y0 = y[k];
+        for (int i = k + 1; i < nf; ++i) y[i] -= c0[i] * y0;
       } else {
         const double* c1 = c0 + nf;
-        const double y0 = w[index[k]], y1 = w[index[k + 1]];
-        for (int i = k + 2; i < nf; ++i) w[index[i]] -= c0[i] * y0 + c1[i] * y1;
+        const double y0 = y[k], y1 = y[k + 1];
+        for (int i = k + 2; i < nf; ++i) y[i] -= c0[i] * y0 + c1[i] * y1;
         ++k;
       }
     }
     for (int k = 0; k < f.eliminated; ++k) {
       if (piv[k].size == 1) {
-        w[index[k]] /= piv[k].d;
+        y[k] /= piv[k].d;
       } else {
         const double a = piv[k].d, b = piv[k].offdiagonal, d = piv[k].second;
         const double det = a * d - b * b;
-        const double y0 = w[index[k]], y1 = w[index[k + 1]];
-        w[index[k]] = (y0 * d - y1 * b) / det;
-        w[index[k + 1]] = (y1 * a - y0 * b) / det;
+        const double y0 = y[k], y1 = y[k + 1];
+        y[k] = (y0 * d - y1 * b) / det;
+        y[k + 1] = (y1 * a - y0 * b) / det;
         ++k;
       }
     }
+    for (int i = 0; i < nf; ++i) w[index[i]] = y[i];
   }
   for (int s = fronts - 1; s >= 0; --s) {
     const Front& f = fronts_[s];
@@ -559,25 +671,27 @@ void SparseLdlt::solve(double* rhs) const {
     const double* l = factor_.data() + f.values_offset;
     const Pivot* piv = pivots_.data() + f.pivot_offset;
     const int nf = f.size;
+    for (int i = 0; i < nf; ++i) y[i] = w[index[i]];
     for (int k = f.eliminated - 1; k >= 0; --k) {
       if (piv[k].size == 0) {
         const double* c0 = l + static_cast<long>(k - 1) * nf;
         const double* c1 = c0 + nf;
         double s0 = 0.0, s1 = 0.0;
         for (int i = k + 1; i < nf; ++i) {
-          s0 += c0[i] * w[index[i]];
-          s1 += c1[i] * w[index[i]];
+          s0 += c0[i] * y[i];
+          s1 += c1[i] * y[i];
         }
-        w[index[k - 1]] -= s0;
-        w[index[k]] -= s1;
+        y[k - 1] -= s0;
+        y[k] -= s1;
         --k;
       } else {
         const double* c0 = l + static_cast<long>(k) * nf;
         double s0 = 0.0;
-        for (int i = k + 1; i < nf; ++i) s0 += c0[i] * w[index[i]];
-        w[index[k]] -= s0;
+        for (int i = k + 1; i < nf; ++i) s0 += c0[i] * y[i];
+        y[k] -= s0;
       }
     }
+    for (int k = 0; k < f.eliminated; ++k) w[index[k]] = y[k];
   }
   for (int k = 0; k < n_; ++k) rhs[order_[k]] = scale_[order_[k]] * w[k];
 }

@@ -68,7 +68,7 @@ class SparseLdlt {
     int index_offset = 0;
   };
 
-  void amalgamate(const std::vector<int>& supernode_of);
+  void amalgamate();
   Status factor_front(int s, bool root);
   int eliminate(double* panel, int* index, int nf, int nfs, int k, bool force);
 
@@ -78,8 +78,8 @@ class SparseLdlt {
   std::vector<int> order_;         // order_[k]: the original index eliminated k-th
   std::vector<int> column_start_;  // permuted lower triangle of A by columns
   std::vector<int> column_row_;
-  std::vector<int> column_value_;              // index of each entry into factorise()'s values
-  std::vector<int> entry_row_, entry_column_;  // the input pattern, for scaling
+  std::vector<int> column_value_;  // index of each entry into factorise()'s values
+  std::vector<int> input_start_, entry_row_, entry_column_;  // the input pattern
   std::vector<Supernode> supernodes_;
   std::vector<int> row_indices_;
 
@@ -95,7 +95,8 @@ class SparseLdlt {
   std::vector<int> local_;  // elimination-order index -> row in the current front
   std::vector<double> front_, weighted_;
   std::vector<int> child_map_;
-  mutable std::vector<double> work_;
+  std::vector<int> failed_at_;  // per fully summed column: the pivot step it last failed
+  mutable std::vector<double> work_, front_work_;
   int positive_ = 0, negative_ = 0, delayed_ = 0, two_by_two_ = 0;
 };
 

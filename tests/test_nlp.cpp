@@ -213,6 +213,27 @@ TEST(Nlp, LdltLinearSolverReachesMumpsOptima) {
   EXPECT_LE(std::abs(d_ldlt.iterations - d_mumps.iterations), 3);
 }
 
+// The same final-state condition stated twice: the constraint Jacobian loses rank, every KKT
+// matrix is singular, and Ipopt must regularise (it learns so from the linear solver).
+TEST(Nlp, RedundantConstraintsAreRegularisedWithEitherLinearSolver) {
+  for (const auto solver : {dcol::nlp::LinearSolver::kMumps, dcol::nlp::LinearSolver::kLdlt}) {
+    auto problem = dcol::models::brachistochrone();
+    for (const char* name : {"x_final", "x_final_again"}) {
+      problem.phase(0).add_boundary_constraint(
+          name, Eigen::VectorXd::Constant(1, 1.0), Eigen::VectorXd::Constant(1, 1.0),
+          [](const auto&, const auto&, const auto&, const auto& xf, const auto&, auto& out) {
+            out[0] = xf[0];
+          });
+    }
+    auto o = hs(30);
+    o.solver.linear_solver = solver;
+    const auto s = dcol::solve(problem, o);
+    SCOPED_TRACE(dcol::nlp::to_string(solver));
+    ASSERT_TRUE(s.succeeded()) << s.message;
+    EXPECT_NEAR(s.objective, dcol::models::BrachistochroneOptimum{}.final_time(), 1e-6);
+  }
+}
+
 TEST(Nlp, LinearSolverNames) {
   using dcol::nlp::LinearSolver;
   EXPECT_EQ(dcol::nlp::linear_solver_from_string("ldlt"), LinearSolver::kLdlt);

@@ -391,16 +391,16 @@ TEST(ProblemFile, SolverAndOutputOptions) {
       "  tolerance: 1e-9\n"
       "  max_iterations: 50\n"
       "  hessian: limited-memory\n"
-      "  linear_solver: ldlt\n"
+      "  linear_solver: mumps\n"
       "  ipopt: {print_frequency_iter: 2, bound_push: 0.001, mu_strategy: adaptive}\n"
       "output: {folder: out/here, plots: [controls], samples_per_interval: 3}\n",
       "/some/dir/p.yaml");
   EXPECT_EQ(f.solve.solver.tolerance, 1e-9);
   EXPECT_EQ(f.solve.solver.max_iterations, 50);
   EXPECT_FALSE(f.solve.solver.exact_hessian);
-  EXPECT_EQ(f.solve.solver.linear_solver, dcol::nlp::LinearSolver::kLdlt);
+  EXPECT_EQ(f.solve.solver.linear_solver, dcol::nlp::LinearSolver::kMumps);
   EXPECT_EQ(parse("model: bryson_denham\n", "a/b.yaml").solve.solver.linear_solver,
-            dcol::nlp::LinearSolver::kMumps);
+            dcol::nlp::LinearSolver::kLdlt);
   EXPECT_THAT(first_line(error_of("model: bryson_denham\nsolver: {linear_solver: ma27}\n")),
               HasSubstr("'linear_solver' of 'solver' must be mumps or ldlt, got 'ma27'"));
   EXPECT_EQ(std::get<int>(f.solve.solver.ipopt.at("print_frequency_iter")), 2);
@@ -1036,9 +1036,6 @@ TEST(ProblemFileRoute, TheShuttleFilesParse) {
   EXPECT_EQ(std::get<std::string>(table.stages[0].solve.solver.ipopt.at("start_with_resto")),
             "yes");
   EXPECT_EQ(std::get<double>(table.stages[1].solve.solver.ipopt.at("mu_init")), 1e-3);
-  for (const auto& stage : table.stages) {
-    EXPECT_EQ(stage.solve.solver.linear_solver, dcol::nlp::LinearSolver::kLdlt);
-  }
   const ProblemFile direct = dcol::io::load_problem_file(dir + "table1_direct.yaml");
   ASSERT_TRUE(direct.sweep);
   EXPECT_EQ(direct.sweep->values, table.sweep->values);

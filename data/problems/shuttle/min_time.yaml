@@ -13,8 +13,6 @@ model:
   builtin: shuttle_min_time
   parameters: {q3_initial: 1.9, wall: 1, final_time: 90, final_time_min: 10, final_time_max: 300}
 grid: {scheme: hermite-simpson, intervals: 23}
-# dcol's KKT solver: the same optimum as with MUMPS (434 instead of 437 iterations), faster.
-solver: {linear_solver: ldlt}
 continuation:
   - name: energy-free-space
     model:

@@ -13,9 +13,6 @@ model:
   builtin: shuttle_min_energy
   parameters: {final_time: 100, wall: 1}
 grid: {scheme: hermite-simpson, intervals: 23}
-# dcol's KKT solver: the same iterates and optima as MUMPS here, in about two thirds of the time
-# (its fronts, tens of rows each, cost MUMPS more in overhead than in flops).
-solver: {linear_solver: ldlt}
 continuation:
   - name: free-space
     model:

@@ -51,9 +51,9 @@ struct SolverOptions {
   double max_cpu_seconds = 1e6;
   bool exact_hessian = true;  // false: Ipopt's limited-memory approximation
   bool user_scaling = true;   // use the problem's scale factors when it has them
-  // The KKT systems' solver: kMumps (Ipopt's MUMPS) or kLdlt (dcol's SparseLdlt, given to Ipopt
-  // through its loadable Pardiso interface; faster on the small fronts of collocation grids).
-  LinearSolver linear_solver = LinearSolver::kMumps;
+  // The KKT systems' solver: kLdlt (dcol's SparseLdlt, given to Ipopt through its loadable
+  // Pardiso interface; 2 to 4 times faster on collocation grids' small fronts) or kMumps.
+  LinearSolver linear_solver = LinearSolver::kLdlt;
   // Any further Ipopt option by name; the value's type selects the setter.
   IpoptOptions ipopt;
 };

@@ -19,6 +19,11 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
 add_library(dcol_warnings INTERFACE)
 target_compile_options(dcol_warnings INTERFACE -Wall -Wextra -Wpedantic)
+# No fused multiply-adds: the AVX2 and AVX-512 variants of hot loops (core/vector_clones.hpp)
+# then compute what the baseline code does, so results do not depend on the CPU's ISA.
+add_library(dcol_floating_point INTERFACE)
+target_compile_options(dcol_floating_point INTERFACE -ffp-contract=off)
+target_link_libraries(dcol_warnings INTERFACE dcol_floating_point)
 if(DCOL_SANITIZE)
   target_compile_options(dcol_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
   target_link_options(dcol_warnings INTERFACE -fsanitize=address,undefined)

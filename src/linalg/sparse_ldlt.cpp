@@ -1,5 +1,7 @@
 #include "dcol/linalg/sparse_ldlt.hpp"
 
+#include "dcol/core/vector_clones.hpp"
+
 #include <suitesparse/amd.h>
 
 #include <algorithm>
@@ -13,17 +15,6 @@ extern "C" void dgemm_(const char* transa, const char* transb, const int* m, con
                        const int* k, const double* alpha, const double* a, const int* lda,
                        const double* b, const int* ldb, const double* beta, double* c,
                        const int* ldc, std::size_t transa_length, std::size_t transb_length);
-
-// The pivoting loops in AVX2 and AVX-512 variants too, chosen when the library loads. Without
-// reassociation the variants compute the same results, only wider.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define DCOL_VECTOR_CLONES \
-  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-#define DCOL_ALWAYS_INLINE __attribute__((always_inline))
-#else
-#define DCOL_VECTOR_CLONES
-#define DCOL_ALWAYS_INLINE
-#endif
 
 namespace dcol::linalg {
 namespace {

@@ -1,7 +1,8 @@
 // End-to-end table: every validation problem at N = 50, 200 and 1000 intervals (separated
 // Hermite-Simpson, exact Hessian, tolerance 1e-8): set-up time, solve wall time, iterations,
 // the share of the wall time spent in evaluations, and the time per call of each evaluation kind.
-// `--json` prints one JSON object per row instead of the table (for bench/peers/).
+// `--json` prints one JSON object per row instead of the table (for bench/peers/); `--mumps`
+// solves the KKT systems with MUMPS instead of dcol's SparseLdlt.
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -36,7 +37,11 @@ double per_call(const std::function<void(const double*)>& f, const dcol::VectorX
 }  // namespace
 
 int main(int argc, char** argv) {
-  const bool json = argc > 1 && std::strcmp(argv[1], "--json") == 0;
+  bool json = false, mumps = false;
+  for (int i = 1; i < argc; ++i) {
+    json = json || std::strcmp(argv[i], "--json") == 0;
+    mumps = mumps || std::strcmp(argv[i], "--mumps") == 0;
+  }
   struct Problem {
     const char* name;
     std::function<dcol::ocp::Problem()> make;
@@ -57,6 +62,7 @@ int main(int argc, char** argv) {
     for (int n : {50, 200, 1000}) {
       const dcol::ocp::Problem problem = p.make();
       dcol::SolveOptions options;
+      if (mumps) options.solver.linear_solver = dcol::nlp::LinearSolver::kMumps;
       options.grid = {dcol::transcription::Scheme::kHermiteSimpsonSeparated,
                       dcol::transcription::Mesh::uniform(n)};
       const auto t0 = Clock::now();

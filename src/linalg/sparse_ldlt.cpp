@@ -140,6 +140,55 @@ DCOL_ALWAYS_INLINE inline double largest_magnitude(const double* x, int n) {
   return std::max(std::max(m[0], m[1]), std::max(m[2], m[3]));
 }
 
+// A pivot candidate's stability: |pivot| over the growth it allows (>= u to accept), and the 2x2
+// block's second column, or -1 for a 1x1 pivot.
+struct PivotCandidate {
+  double ratio = 0.0;
+  int partner = -1;
+};
+
+// The 1x1 pivot at cand of a front's uneliminated columns k.. (rows nf, fully summed nfs), and if
+// that fails the 2x2 one with cand's largest fully summed entry.
+DCOL_ALWAYS_INLINE inline PivotCandidate evaluate_pivot(const double* panel, int nf, int nfs, int k,
+                                                        int cand, double u, double tiny) {
+  const int nr = nf - nfs;
+  auto column = [&](int j) { return panel + static_cast<long>(j) * nf; };
+  const double* c = column(cand);
+  const double diagonal = std::abs(c[cand]);
+  double largest_summed = 0.0;
+  int other = -1;
+  for (int i = k; i < nfs; ++i) {
+    const double v = std::abs(c[i]);
+    if (i != cand && v > largest_summed) {
+      largest_summed = v;
+      other = i;
+    }
+  }
+  const double below = largest_magnitude(c + nfs, nr);  // the largest entry in the rows below
+  const double gamma = std::max(largest_summed, below);
+  PivotCandidate best;
+  if (diagonal > tiny) {
+    best.ratio = gamma > 0.0 ? diagonal / gamma : 1e300;
+    if (best.ratio >= u) return best;
+  }
+  if (other == -1) return best;
+  const double* o = column(other);
+  double gamma_c = below, gamma_o = largest_magnitude(o + nfs, nr);
+  for (int i = k; i < nfs; ++i) {
+    if (i == cand || i == other) continue;
+    gamma_c = std::max(gamma_c, std::abs(c[i]));
+    gamma_o = std::max(gamma_o, std::abs(o[i]));
+  }
+  const double a = c[cand], b = c[other], d = o[other];
+  const double det = a * d - b * b;
+  if (!(std::abs(det) > tiny * (std::abs(a * d) + b * b))) return best;
+  const double growth = std::max(std::abs(d) * gamma_c + std::abs(b) * gamma_o,
+                                 std::abs(b) * gamma_c + std::abs(a) * gamma_o);
+  const double ratio = growth > 0.0 ? std::abs(det) / growth : 1e300;
+  if (ratio > best.ratio) best = {ratio, other};
+  return best;
+}
+
 }  // namespace
 
 void SparseLdlt::analyse(int n, const int* start, const int* index) {
@@ -490,46 +539,6 @@ DCOL_VECTOR_CLONES int SparseLdlt::eliminate(double* panel, int* index, int nf, 
   const double tiny = options_.singular_tolerance;
   const int nr = nf - nfs;
   auto column = [&](int j) { return panel + static_cast<long>(j) * nf; };
-  struct Candidate {
-    double ratio = 0.0;  // stability: |pivot| over the growth it allows (>= u to accept)
-    int partner = -1;    // the 2x2 block's second column, or -1 for a 1x1 pivot
-  };
-  // The 1x1 pivot at cand, and if that fails the 2x2 one with cand's largest fully summed entry.
-  auto evaluate = [&](int cand) {
-    const double* c = column(cand);
-    const double diagonal = std::abs(c[cand]);
-    double largest_summed = 0.0;
-    int other = -1;
-    for (int i = k; i < nfs; ++i) {
-      const double v = std::abs(c[i]);
-      if (i != cand && v > largest_summed) {
-        largest_summed = v;
-        other = i;
-      }
-    }
-    const double gamma = std::max(largest_summed, largest_magnitude(c + nfs, nr));
-    Candidate best;
-    if (diagonal > tiny) {
-      best.ratio = gamma > 0.0 ? diagonal / gamma : 1e300;
-      if (best.ratio >= u) return best;
-    }
-    if (other == -1) return best;
-    const double* o = column(other);
-    double gamma_c = largest_magnitude(c + nfs, nr), gamma_o = largest_magnitude(o + nfs, nr);
-    for (int i = k; i < nfs; ++i) {
-      if (i == cand || i == other) continue;
-      gamma_c = std::max(gamma_c, std::abs(c[i]));
-      gamma_o = std::max(gamma_o, std::abs(o[i]));
-    }
-    const double a = c[cand], b = c[other], d = o[other];
-    const double det = a * d - b * b;
-    if (!(std::abs(det) > tiny * (std::abs(a * d) + b * b))) return best;
-    const double growth = std::max(std::abs(d) * gamma_c + std::abs(b) * gamma_o,
-                                   std::abs(b) * gamma_c + std::abs(a) * gamma_o);
-    const double ratio = growth > 0.0 ? std::abs(det) / growth : 1e300;
-    if (ratio > best.ratio) best = {ratio, other};
-    return best;
-  };
   if (k == 0) failed_at_.assign(nfs, -1);
   for (int step = 0; k < nfs; ++step) {
     // The first candidate that passes the threshold test is taken, trying first those that have
@@ -542,7 +551,7 @@ DCOL_VECTOR_CLONES int SparseLdlt::eliminate(double* panel, int* index, int nf, 
         for (int cand = k; cand < nfs; ++cand) {
           const int failed = failed_at_[cand];
           if (pass == 0 ? failed != -1 : (failed == -1 || failed == step)) continue;
-          const Candidate c = evaluate(cand);
+          const PivotCandidate c = evaluate_pivot(panel, nf, nfs, k, cand, u, tiny);
           if (c.ratio >= u) {
             pivot = cand;
             partner = c.partner;
@@ -554,7 +563,7 @@ DCOL_VECTOR_CLONES int SparseLdlt::eliminate(double* panel, int* index, int nf, 
     } else {
       double best_ratio = 0.0;
       for (int cand = k; cand < nfs; ++cand) {
-        const Candidate c = evaluate(cand);
+        const PivotCandidate c = evaluate_pivot(panel, nf, nfs, k, cand, u, tiny);
         if (c.ratio > best_ratio) {
           best_ratio = c.ratio;
           pivot = cand;

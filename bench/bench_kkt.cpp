@@ -1,8 +1,8 @@
 // KKT systems of the shuttle's minimum-time NLP (separated Hermite-Simpson on 23 and 103
 // intervals, the main job's first and last grids): one factorisation and one solve by dcol's
 // SparseLdlt and by MUMPS (Debian's sequential build, with the options Ipopt 3.11 gives it).
-// The matrix is [H + sigma I, Jᵀ; J, 0] at the linear guess, sigma standing in for the barrier
-// terms; both solvers must report the same inertia.
+// The matrix is [H + sigma I, Jᵀ; J, -delta I] at the linear guess, sigma standing in for the
+// barrier terms; both solvers must report the same inertia.
 #include <benchmark/benchmark.h>
 #include <dmumps_c.h>
 
@@ -37,7 +37,7 @@ Kkt shuttle_kkt(int intervals) {
   nlp.jacobian(x.data(), jac.data());
   nlp.hessian(x.data(), 1.0, lambda.data(), hess.data());
   std::map<std::pair<int, int>, double> upper;
-  for (int i = 0; i < nx + m; ++i) upper[{i, i}] = i < nx ? 1e-2 : 0.0;
+  for (int i = 0; i < nx + m; ++i) upper[{i, i}] = i < nx ? 1e-2 : -1e-8;
   for (std::size_t k = 0; k < hess.size(); ++k) {
     const auto& e = nlp.hessian_pattern()[k];
     upper[{e.col, e.row}] += hess[k];

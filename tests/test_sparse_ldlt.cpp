@@ -172,7 +172,62 @@ TEST(SparseLdlt, ReportsSingularMatrices) {
   EXPECT_EQ(solver.factorise(upper.values.data()), SparseLdlt::Status::kSingular);
   std::vector<double> with_nan = upper.values;
   with_nan[0] = std::nan("");
-  EXPECT_EQ(solver.factorise(with_nan.data()), SparseLdlt::Status::kSingular);
+  EXPECT_EQ(solver.factorise(with_nan.data()), SparseLdlt::Status::kInvalidValues);
+  std::vector<double> rhs(4, 1.0);
+  EXPECT_THROW(solver.solve(rhs.data()), std::logic_error);
+}
+
+// Numerically singular matrices, whose last pivots are rounding noise: a rank-1 matrix, and KKT
+// systems whose constraint rows repeat one another (scaled), which a 2x2 block of noise must not
+// hide.
+TEST(SparseLdlt, RankDeficientMatricesAreSingular) {
+  SparseLdlt solver;
+  const Eigen::Vector3d v(5.0, 6.0, 7.0);
+  const MatrixXd rank_one = v * v.transpose() / 3.0;
+  const UpperRows r1(rank_one);
+  solver.analyse(3, r1.start.data(), r1.index.data());
+  EXPECT_EQ(solver.factorise(r1.values.data()), SparseLdlt::Status::kSingular);
+
+  MatrixXd kkt = MatrixXd::Zero(5, 5);
+  kkt.topLeftCorner(3, 3) = Eigen::Vector3d(4.0, 1.0, 2.0).asDiagonal();
+  const Eigen::RowVector3d row(0.0, -6.0, 5.0);
+  kkt.block(3, 0, 1, 3) = row;
+  kkt.block(4, 0, 1, 3) = row / 5.0;
+  kkt.block(0, 3, 3, 1) = row.transpose();
+  kkt.block(0, 4, 3, 1) = row.transpose() / 5.0;
+  const UpperRows k5(kkt);
+  solver.analyse(5, k5.start.data(), k5.index.data());
+  EXPECT_EQ(solver.factorise(k5.values.data()), SparseLdlt::Status::kSingular);
+
+  std::mt19937 rng(6);
+  std::uniform_real_distribution<double> u(0.1, 10.0);
+  int accepted = 0;
+  for (int trial = 0; trial < 100; ++trial) {
+    const int n = 20 + trial % 20, m = n / 2;
+    MatrixXd a = nonsingular_kkt_matrix(rng, n, m, 0.0);
+    const int copy = trial % m, into = (trial + 1) % m;
+    const double factor = u(rng);
+    a.row(n + into).head(n) = factor * a.row(n + copy).head(n);
+    a.col(n + into).head(n) = factor * a.col(n + copy).head(n);
+    const UpperRows dup(a);
+    solver.analyse(n + m, dup.start.data(), dup.index.data());
+    accepted += solver.factorise(dup.values.data()) != SparseLdlt::Status::kSingular;
+  }
+  EXPECT_EQ(accepted, 0) << "singular KKT matrices reported as factorised";
+}
+
+// The default threshold keeps the residual small over many random KKT systems (not one seed).
+TEST(SparseLdlt, DefaultThresholdIsAccurateOverManySeeds) {
+  for (unsigned seed = 10; seed < 20; ++seed) {
+    std::mt19937 rng(seed);
+    for (int trial = 0; trial < 12; ++trial) {
+      const int n = 20 + 7 * trial, m = n / 2 + trial % 4;
+      const MatrixXd a = nonsingular_kkt_matrix(rng, n, m, trial % 2 == 0 ? 1e-8 : 0.0);
+      SparseLdlt solver;
+      SCOPED_TRACE("seed " + std::to_string(seed) + " trial " + std::to_string(trial));
+      expect_solves(a, solver, rng);
+    }
+  }
 }
 
 TEST(SparseLdlt, RejectsBadPatterns) {

@@ -5,7 +5,7 @@
 //
 // Ipopt passes the upper triangle by rows, 1-based, diagonal included; phase 11 analyses,
 // 22 factorises (inertia in iparm[21] and iparm[22]), 33 solves, -1 releases. Error -4 reports a
-// singular matrix, which makes Ipopt regularise it.
+// singular matrix, which makes Ipopt regularise it; -1 a NaN or an infinity, which stops it.
 #include <algorithm>
 #include <cstring>
 #include <exception>
@@ -18,6 +18,7 @@ namespace {
 struct Handle {
   dcol::linalg::SparseLdlt solver;
   std::vector<int> start, index;
+  bool factorised = false;
 };
 
 constexpr int kSymmetricIndefinite = -2;
@@ -74,26 +75,36 @@ void pardiso(void** pt, const int* /*maxfct*/, const int* /*mnum*/, const int* m
     if (p / 10 == 1) {
       if (h == nullptr) h = new Handle;
       analyse(*h, *n, ia, ja);
+      h->factorised = false;
     }
     if (h == nullptr) {
       *error = kErrorInternal;
       return;
     }
     if (p == 12 || p == 13 || p / 10 == 2) {
-      if (h->solver.factorise(a) != dcol::linalg::SparseLdlt::Status::kSuccess) {
-        *error = kErrorSingular;
+      const auto status = h->solver.factorise(a);
+      if (status != dcol::linalg::SparseLdlt::Status::kSuccess) {
+        h->factorised = false;
+        *error =
+            status == dcol::linalg::SparseLdlt::Status::kSingular ? kErrorSingular : kErrorInput;
         return;
       }
+      h->factorised = true;
       iparm[13] = 0;  // perturbed pivots
       iparm[21] = h->solver.positive_eigenvalues();
       iparm[22] = h->solver.negative_eigenvalues();
     }
     if (p == 13 || p == 23 || p == 33) {
+      if (!h->factorised) {
+        *error = kErrorInternal;
+        return;
+      }
+      // iparm[5] = 1 (Ipopt's choice): the solution replaces b; 0: it goes to x, b unchanged.
       const int columns = std::max(1, *nrhs);
       for (int c = 0; c < columns; ++c) {
         double* rhs = b + static_cast<long>(c) * *n;
+        if (iparm[5] == 0) rhs = std::copy(rhs, rhs + *n, x + static_cast<long>(c) * *n) - *n;
         h->solver.solve(rhs);
-        if (iparm[5] == 0) std::copy(rhs, rhs + *n, x + static_cast<long>(c) * *n);
       }
       iparm[6] = 0;  // iterative refinement steps
     }

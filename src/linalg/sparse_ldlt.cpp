@@ -181,7 +181,12 @@ DCOL_ALWAYS_INLINE inline PivotCandidate evaluate_pivot(const double* panel, int
   }
   const double a = c[cand], b = c[other], d = o[other];
   const double det = a * d - b * b;
-  if (!(std::abs(det) > tiny * (std::abs(a * d) + b * b))) return best;
+  // Not singular: no cancellation in det, and the block's smaller eigenvalue (at least
+  // |det| / (its largest row sum)) above the tolerance, as a 1x1 pivot's magnitude must be.
+  if (!(std::abs(det) > tiny * (std::abs(a * d) + b * b)) ||
+      !(std::abs(det) > tiny * std::max(std::abs(a) + std::abs(b), std::abs(b) + std::abs(d)))) {
+    return best;
+  }
   const double growth = std::max(std::abs(d) * gamma_c + std::abs(b) * gamma_o,
                                  std::abs(b) * gamma_c + std::abs(a) * gamma_o);
   const double ratio = growth > 0.0 ? std::abs(det) / growth : 1e300;
@@ -195,7 +200,10 @@ void SparseLdlt::analyse(int n, const int* start, const int* index) {
   if (n <= 0) throw std::invalid_argument("SparseLdlt: the matrix must have at least one row");
   n_ = n;
   analysed_ = false;
+  factorised_ = false;
   const int nnz = start[n];
+  const int no_entries = 0;
+  if (nnz == 0) index = &no_entries;  // AMD wants an array even when it is empty
   input_start_.assign(start, start + n + 1);
   entry_row_.resize(nnz);
   entry_column_.resize(nnz);
@@ -391,11 +399,12 @@ void SparseLdlt::amalgamate() {
 }
 
 DCOL_VECTOR_CLONES SparseLdlt::Status SparseLdlt::factorise(const double* values) {
+  factorised_ = false;
   if (!analysed_) return Status::kNotAnalysed;
   const int nnz = static_cast<int>(entry_column_.size());
   bool finite = true;
   for (int k = 0; k < nnz; ++k) finite &= std::isfinite(values[k]);
-  if (!finite) return Status::kSingular;
+  if (!finite) return Status::kInvalidValues;
   const int* start = input_start_.data();
   const int* column = entry_column_.data();
   double* scale = scale_.data();
@@ -415,7 +424,7 @@ DCOL_VECTOR_CLONES SparseLdlt::Status SparseLdlt::factorise(const double* values
       largest[i] = std::max(largest[i], row_largest);
     }
     for (int i = 0; i < n_; ++i) {
-      if (largest[i] > 0.0 && largest[i] < 1e300) scale[i] /= std::sqrt(largest[i]);
+      if (largest[i] > 0.0) scale[i] /= std::sqrt(largest[i]);
     }
   }
   for (int i = 0; i < n_; ++i) {
@@ -434,6 +443,7 @@ DCOL_VECTOR_CLONES SparseLdlt::Status SparseLdlt::factorise(const double* values
     const Status status = factor_front(s, supernodes_[s].parent == -1);
     if (status != Status::kSuccess) return status;
   }
+  factorised_ = true;
   return Status::kSuccess;
 }
 
@@ -450,6 +460,7 @@ DCOL_VECTOR_CLONES SparseLdlt::Status SparseLdlt::factor_front(int s, bool root)
 
   Front& front = fronts_[s];
   front.size = nf;
+  if (static_cast<int>(front_work_.size()) < nf) front_work_.resize(nf);
   front.index_offset = static_cast<int>(front_index_.size());
   for (int c = first_child; c < static_cast<int>(stack_.size()); ++c) {
     const int* delayed = stack_index_.data() + stack_[c].index_offset;
@@ -510,7 +521,6 @@ DCOL_VECTOR_CLONES SparseLdlt::Status SparseLdlt::factor_front(int s, bool root)
            f + static_cast<long>(nfs) * nf + nfs, &nf, 1, 1);
   }
 
-  if (static_cast<int>(front_work_.size()) < nf) front_work_.resize(nf);
   front.values_offset = static_cast<long>(factor_.size());
   factor_.insert(factor_.end(), f, f + static_cast<long>(nf) * eliminated);
 
@@ -627,18 +637,27 @@ DCOL_VECTOR_CLONES int SparseLdlt::eliminate(double* panel, int* index, int nf, 
 }
 
 DCOL_VECTOR_CLONES void SparseLdlt::solve(double* rhs) const {
+  if (!factorised_) throw std::logic_error("SparseLdlt::solve: no successful factorise()");
   double* w = work_.data();
   for (int k = 0; k < n_; ++k) w[k] = scale_[order_[k]] * rhs[order_[k]];
   // Each front works on its rows gathered into y, contiguous.
   double* y = front_work_.data();
   const int fronts = static_cast<int>(fronts_.size());
-  for (int s = 0; s < fronts; ++s) {
+  // Gathers front s's rows of w into y.
+  auto gather = [&](int s, const int*& index, const double*& l, const Pivot*& piv) -> const Front& {
     const Front& f = fronts_[s];
-    const int* index = front_index_.data() + f.index_offset;
-    const double* l = factor_.data() + f.values_offset;
-    const Pivot* piv = pivots_.data() + f.pivot_offset;
+    index = front_index_.data() + f.index_offset;
+    l = factor_.data() + f.values_offset;
+    piv = pivots_.data() + f.pivot_offset;
+    for (int i = 0; i < f.size; ++i) y[i] = w[index[i]];
+    return f;
+  };
+  const int* index = nullptr;
+  const double* l = nullptr;
+  const Pivot* piv = nullptr;
+  for (int s = 0; s < fronts; ++s) {
+    const Front& f = gather(s, index, l, piv);
     const int nf = f.size;
-    for (int i = 0; i < nf; ++i) y[i] = w[index[i]];
     for (int k = 0; k < f.eliminated; ++k) {
       const double* c0 = l + static_cast<long>(k) * nf;
       if (piv[k].size == 1) {
@@ -666,12 +685,8 @@ DCOL_VECTOR_CLONES void SparseLdlt::solve(double* rhs) const {
     for (int i = 0; i < nf; ++i) w[index[i]] = y[i];
   }
   for (int s = fronts - 1; s >= 0; --s) {
-    const Front& f = fronts_[s];
-    const int* index = front_index_.data() + f.index_offset;
-    const double* l = factor_.data() + f.values_offset;
-    const Pivot* piv = pivots_.data() + f.pivot_offset;
+    const Front& f = gather(s, index, l, piv);
     const int nf = f.size;
-    for (int i = 0; i < nf; ++i) y[i] = w[index[i]];
     for (int k = f.eliminated - 1; k >= 0; --k) {
       if (piv[k].size == 0) {
         const double* c0 = l + static_cast<long>(k - 1) * nf;

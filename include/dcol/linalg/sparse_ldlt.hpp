@@ -15,11 +15,12 @@ namespace dcol::linalg {
 class SparseLdlt {
  public:
   struct Options {
-    double pivot_threshold = 1e-8;      // u: accept a pivot when |pivot| >= u * largest below it
-    double singular_tolerance = 1e-14;  // after scaling: a pivot below it means singular
+    double pivot_threshold = 1e-4;      // u: accept a pivot when |pivot| >= u * largest below it
+    double singular_tolerance = 1e-10;  // after scaling: a pivot below it means singular
     int scaling_passes = 3;             // Ruiz equilibration passes (0: no scaling)
   };
-  enum class Status { kSuccess, kSingular, kNotAnalysed };
+  // kInvalidValues: a NaN or an infinity among the values.
+  enum class Status { kSuccess, kSingular, kInvalidValues, kNotAnalysed };
 
   SparseLdlt() = default;
   explicit SparseLdlt(const Options& options) : options_(options) {}
@@ -29,7 +30,7 @@ class SparseLdlt {
   // once. factorise() takes the values in the same order.
   void analyse(int n, const int* start, const int* index);
   Status factorise(const double* values);
-  // Solves A x = b in place; needs a successful factorise().
+  // Solves A x = b in place; throws std::logic_error unless the last factorise() succeeded.
   void solve(double* rhs) const;
 
   int size() const { return n_; }
@@ -75,6 +76,7 @@ class SparseLdlt {
   Options options_;
   int n_ = 0;
   bool analysed_ = false;
+  bool factorised_ = false;
   std::vector<int> order_;         // order_[k]: the original index eliminated k-th
   std::vector<int> column_start_;  // permuted lower triangle of A by columns
   std::vector<int> column_row_;

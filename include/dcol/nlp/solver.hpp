@@ -52,7 +52,7 @@ struct SolverOptions {
   bool exact_hessian = true;  // false: Ipopt's limited-memory approximation
   bool user_scaling = true;   // use the problem's scale factors when it has them
   // The KKT systems' solver: kLdlt (dcol's SparseLdlt, given to Ipopt through its loadable
-  // Pardiso interface; 2 to 4 times faster on collocation grids' small fronts) or kMumps.
+  // Pardiso interface; faster on collocation grids' small fronts) or kMumps.
   LinearSolver linear_solver = LinearSolver::kLdlt;
   // Any further Ipopt option by name; the value's type selects the setter.
   IpoptOptions ipopt;

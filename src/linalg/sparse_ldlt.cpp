@@ -231,7 +231,13 @@ void SparseLdlt::analyse(int n, const int* start, const int* index) {
   for (int k = 0; k < n; ++k) order_[k] = amd_order_result[post[k]];
   for (int k = 0; k < n; ++k) inverse[order_[k]] = k;
   permuted_lower(n, entry_row_, entry_column_, inverse, column_start_, column_row_, column_value_);
-  const std::vector<int> parent = elimination_tree(n, column_start_, column_row_);
+  // A postorder is an equivalent order: the tree stays the same, relabelled.
+  std::vector<int> position_in_post(n), parent(n);
+  for (int k = 0; k < n; ++k) position_in_post[post[k]] = k;
+  for (int k = 0; k < n; ++k) {
+    const int up = amd_parent[post[k]];
+    parent[k] = up == -1 ? -1 : position_in_post[up];
+  }
 
   // Column structures of L (rows below the diagonal): a column's own entries and its children's
   // structures without the children.
@@ -507,7 +513,8 @@ DCOL_VECTOR_CLONES SparseLdlt::Status SparseLdlt::factor_front(int s, bool root)
   }
 
   front.pivot_offset = static_cast<int>(pivots_.size());
-  weighted_.assign(static_cast<size_t>(nr) * nfs, 0.0);
+  // Each pivot writes its columns whole before the Schur update reads them: no zeroing.
+  weighted_.resize(static_cast<size_t>(nr) * nfs);
   int eliminated = eliminate(f, index, nf, nfs, 0, false);
   if (root && eliminated < nfs) eliminated = eliminate(f, index, nf, nfs, eliminated, true);
   if (root && eliminated < nfs) return Status::kSingular;

@@ -30,14 +30,13 @@ Handle*& handle_of(void** pt) {
   return reinterpret_cast<Handle*&>(pt[0]);
 }
 
-int analyse(Handle& h, int n, const int* ia, const int* ja) {
+void analyse(Handle& h, int n, const int* ia, const int* ja) {
   h.start.resize(n + 1);
   const int nnz = ia[n] - 1;
   h.index.resize(nnz);
   for (int i = 0; i <= n; ++i) h.start[i] = ia[i] - 1;
   for (int k = 0; k < nnz; ++k) h.index[k] = ja[k] - 1;
   h.solver.analyse(n, h.start.data(), h.index.data());
-  return 0;
 }
 
 }  // namespace

@@ -537,7 +537,6 @@ DCOL_VECTOR_CLONES SparseLdlt::Status SparseLdlt::factor_front(int s, bool root)
     out.delayed = nfs - eliminated;
     out.values_offset = static_cast<long>(stack_values_.size());
     out.index_offset = static_cast<int>(stack_index_.size());
-    index = front_index_.data() + front.index_offset;
     stack_index_.insert(stack_index_.end(), index + eliminated, index + nf);
     stack_values_.resize(stack_values_.size() + static_cast<size_t>(out.size) * (out.size + 1) / 2);
     double* packed = stack_values_.data() + out.values_offset;

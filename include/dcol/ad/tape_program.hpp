@@ -11,7 +11,6 @@
 #pragma once
 
 #include <algorithm>
-#include <cmath>
 #include <vector>
 
 #include "dcol/ad/tape.hpp"
@@ -23,11 +22,11 @@ struct TapePlan {
   int width = 0;
   std::vector<int> direction_of_node;  // input nodes only, -1 elsewhere
   std::vector<int> lo, hi;             // tangent support
-  // Rows are computed over [window, window + kNarrow) for nodes whose support fits one, and over
-  // the whole row otherwise: fixed-length loops either way.
-  static constexpr int kNarrow = 4;
-  std::vector<int> window;
-  std::vector<char> narrow;
+  // Rows are computed in aligned chunks of kChunk doubles, over [begin, end): the chunks that meet
+  // the node's support. The work follows the support, and a row is always read and written in
+  // the same chunks, so a chunk's store forwards to the loads that follow it.
+  static constexpr int kChunk = 4;
+  std::vector<int> begin, end;
 };
 
 class TapeProgram {
@@ -119,12 +118,12 @@ class TapeProgram {
       if (node.a >= 0) unite(p.lo[k], p.hi[k], p.lo[node.a], p.hi[node.a]);
       if (node.b >= 0) unite(p.lo[k], p.hi[k], p.lo[node.b], p.hi[node.b]);
     }
-    p.window.assign(count, 0);
-    p.narrow.assign(count, 0);
+    p.begin.assign(count, 0);
+    p.end.assign(count, 0);
     for (int k = 0; k < count; ++k) {
-      if (p.hi[k] - p.lo[k] > TapePlan::kNarrow) continue;
-      p.narrow[k] = 1;
-      p.window[k] = std::max(0, std::min(p.lo[k], p.width - TapePlan::kNarrow));
+      if (p.lo[k] >= p.hi[k]) continue;
+      p.begin[k] = p.lo[k] / TapePlan::kChunk * TapePlan::kChunk;
+      p.end[k] = (p.hi[k] + TapePlan::kChunk - 1) / TapePlan::kChunk * TapePlan::kChunk;
     }
     return p;
   }
@@ -133,85 +132,7 @@ class TapeProgram {
   // W >= plan->width doubles per node, zero outside the node's range). False when a guard's
   // outcome differs from the recorded one: the tape does not describe the function at z.
   template <int W>
-  bool forward(const double* z, double* v, const TapePlan* plan, double* t) const {
-    for (const Run& run : runs_) {
-      switch (run.op) {
-        case TapeOp::kInput:
-          for (int k = run.begin; k < run.end; ++k) {
-            v[k] = z[nodes_[k].a];
-            if (plan != nullptr && plan->lo[k] < plan->hi[k]) {
-              t[static_cast<long>(k) * W + plan->direction_of_node[k]] = 1.0;
-            }
-          }
-          break;
-        case TapeOp::kAdd:
-          for (int k = run.begin; k < run.end; ++k) {
-            const TapeNode& n = nodes_[k];
-            v[k] = v[n.a] + v[n.b];
-            if (plan == nullptr) continue;
-            double* tz = row<W>(t, k);
-            const double *ta = row<W>(t, n.a), *tb = row<W>(t, n.b);
-            for_row<W>(*plan, k, [&](int i) { tz[i] = ta[i] + tb[i]; });
-          }
-          break;
-        case TapeOp::kSub:
-          for (int k = run.begin; k < run.end; ++k) {
-            const TapeNode& n = nodes_[k];
-            v[k] = v[n.a] - v[n.b];
-            if (plan == nullptr) continue;
-            double* tz = row<W>(t, k);
-            const double *ta = row<W>(t, n.a), *tb = row<W>(t, n.b);
-            for_row<W>(*plan, k, [&](int i) { tz[i] = ta[i] - tb[i]; });
-          }
-          break;
-        case TapeOp::kMul:
-          for (int k = run.begin; k < run.end; ++k) {
-            const TapeNode& n = nodes_[k];
-            const double va = v[n.a], vb = v[n.b];
-            v[k] = va * vb;
-            if (plan == nullptr) continue;
-            double* tz = row<W>(t, k);
-            const double *ta = row<W>(t, n.a), *tb = row<W>(t, n.b);
-            for_row<W>(*plan, k, [&](int i) { tz[i] = vb * ta[i] + va * tb[i]; });
-          }
-          break;
-        case TapeOp::kAddConst:
-          for (int k = run.begin; k < run.end; ++k) {
-            const TapeNode& n = nodes_[k];
-            v[k] = v[n.a] + n.c;
-            if (plan == nullptr) continue;
-            double* tz = row<W>(t, k);
-            const double* ta = row<W>(t, n.a);
-            for_row<W>(*plan, k, [&](int i) { tz[i] = ta[i]; });
-          }
-          break;
-        case TapeOp::kMulConst:
-          for (int k = run.begin; k < run.end; ++k) {
-            const TapeNode& n = nodes_[k];
-            v[k] = v[n.a] * n.c;
-            if (plan == nullptr) continue;
-            double* tz = row<W>(t, k);
-            const double* ta = row<W>(t, n.a);
-            for_row<W>(*plan, k, [&](int i) { tz[i] = n.c * ta[i]; });
-          }
-          break;
-        default:
-          for (int k = run.begin; k < run.end; ++k) {
-            const TapeNode& n = nodes_[k];
-            v[k] = evaluate(n, v);
-            if (plan == nullptr || plan->lo[k] >= plan->hi[k]) continue;
-            const Partials d = partials(n, v, k);
-            double* tz = row<W>(t, k);
-            const double* ta = n.a >= 0 ? row<W>(t, n.a) : nullptr;
-            const double* tb = n.b >= 0 ? row<W>(t, n.b) : nullptr;
-            for_row<W>(*plan, k, [&](int i) {
-              tz[i] = (ta != nullptr ? d.a * ta[i] : 0.0) + (tb != nullptr ? d.b * tb[i] : 0.0);
-            });
-          }
-      }
-    }
-    return guards_hold(v);
-  }
+  bool forward(const double* z, double* v, const TapePlan* plan, double* t) const;
 
   void outputs(const double* v, double* out) const {
     for (int i = 0; i < num_outputs(); ++i) {
@@ -227,59 +148,7 @@ class TapeProgram {
   // of its operands' ranges. Accumulated as one half G (W x W), H = G + G^T.
   template <int W>
   void hessian(const TapePlan& plan, const double* v, const double* t, const double* weights,
-               double* abar, double* half) const {
-    const int count = size();
-    for (int k = 0; k < count; ++k) abar[k] = 0.0;
-    for (int i = 0; i < W * W; ++i) half[i] = 0.0;
-    for (int i = 0; i < num_outputs(); ++i) {
-      if (output_node_[i] >= 0) abar[output_node_[i]] += weights[i];
-    }
-    for (auto run = runs_.rbegin(); run != runs_.rend(); ++run) {
-      if (run->op == TapeOp::kInput) continue;
-      for (int k = run->end - 1; k >= run->begin; --k) {
-        const TapeNode& n = nodes_[k];
-        const double az = abar[k];
-        if (az == 0.0) continue;
-        switch (run->op) {
-          case TapeOp::kAdd:
-            abar[n.a] += az;
-            abar[n.b] += az;
-            break;
-          case TapeOp::kSub:
-            abar[n.a] += az;
-            abar[n.b] -= az;
-            break;
-          case TapeOp::kAddConst:
-            abar[n.a] += az;
-            break;
-          case TapeOp::kMulConst:
-            abar[n.a] += az * n.c;
-            break;
-          case TapeOp::kNeg:
-          case TapeOp::kConstMinus:
-            abar[n.a] -= az;
-            break;
-          case TapeOp::kMul:
-            abar[n.a] += az * v[n.b];
-            abar[n.b] += az * v[n.a];
-            outer<W>(plan, az, n.a, n.b, t, half);
-            break;
-          case TapeOp::kFloor:
-          case TapeOp::kCeil:
-            break;
-          default: {
-            const Partials d = partials(n, v, k);
-            if (n.a >= 0) abar[n.a] += az * d.a;
-            if (n.b >= 0) abar[n.b] += az * d.b;
-            if (!nonlinear(n.op)) break;
-            if (n.a >= 0) outer<W>(plan, 0.5 * az * d.aa, n.a, n.a, t, half);
-            if (n.b >= 0) outer<W>(plan, 0.5 * az * d.bb, n.b, n.b, t, half);
-            if (n.a >= 0 && n.b >= 0) outer<W>(plan, az * d.ab, n.a, n.b, t, half);
-          }
-        }
-      }
-    }
-  }
+               double* abar, double* half) const;
 
  private:
   template <int W>
@@ -291,126 +160,9 @@ class TapeProgram {
     return a + static_cast<long>(k) * W;
   }
 
-  bool guards_hold(const double* v) const {
-    for (const TapeGuard& g : guards_) {
-      const double l = g.left.node >= 0 ? v[g.left.node] : g.left.constant;
-      const double r = g.right.node >= 0 ? v[g.right.node] : g.right.constant;
-      bool outcome = false;
-      switch (g.test) {
-        case GuardTest::kLess:
-          outcome = l < r;
-          break;
-        case GuardTest::kLessEqual:
-          outcome = l <= r;
-          break;
-        case GuardTest::kEqual:
-          outcome = l == r;
-          break;
-        case GuardTest::kFinite:
-          outcome = std::isfinite(l);
-          break;
-        case GuardTest::kNan:
-          outcome = std::isnan(l);
-          break;
-        case GuardTest::kInf:
-          outcome = std::isinf(l);
-          break;
-      }
-      if (outcome != g.outcome) return false;
-    }
-    return true;
-  }
+  bool guards_hold(const double* v) const;
 
-  // The value of a node that is not an input, from its operands' values.
-  static double evaluate(const TapeNode& n, const double* v) {
-    const double a = n.a >= 0 ? v[n.a] : 0.0;
-    switch (n.op) {
-      case TapeOp::kAdd:
-        return a + v[n.b];
-      case TapeOp::kSub:
-        return a - v[n.b];
-      case TapeOp::kNeg:
-        return -a;
-      case TapeOp::kMul:
-        return a * v[n.b];
-      case TapeOp::kDiv:
-        return a / v[n.b];
-      case TapeOp::kAddConst:
-        return a + n.c;
-      case TapeOp::kMulConst:
-        return a * n.c;
-      case TapeOp::kConstMinus:
-        return n.c - a;
-      case TapeOp::kConstDiv:
-        return n.c / a;
-      case TapeOp::kSin:
-        return std::sin(a);
-      case TapeOp::kCos:
-        return std::cos(a);
-      case TapeOp::kTan:
-        return std::tan(a);
-      case TapeOp::kAsin:
-        return std::asin(a);
-      case TapeOp::kAcos:
-        return std::acos(a);
-      case TapeOp::kAtan:
-        return std::atan(a);
-      case TapeOp::kSinh:
-        return std::sinh(a);
-      case TapeOp::kCosh:
-        return std::cosh(a);
-      case TapeOp::kTanh:
-        return std::tanh(a);
-      case TapeOp::kExp:
-        return std::exp(a);
-      case TapeOp::kLog:
-        return std::log(a);
-      case TapeOp::kSqrt:
-        return std::sqrt(a);
-      case TapeOp::kAbs:
-        return std::abs(a);
-      case TapeOp::kFloor:
-        return std::floor(a);
-      case TapeOp::kCeil:
-        return std::ceil(a);
-      case TapeOp::kPowConst:
-        return std::pow(a, n.c);
-      case TapeOp::kConstPow:
-        return std::pow(n.c, a);
-      case TapeOp::kPow:
-        return std::pow(a, v[n.b]);
-      case TapeOp::kAtan2:
-        return std::atan2(n.a >= 0 ? a : n.c, n.b >= 0 ? v[n.b] : n.c);
-      case TapeOp::kInput:
-        break;
-    }
-    return 0.0;
-  }
-
-  // op(i) over the entries of node k's row that the plan computes (see TapePlan::window).
-  template <int W, class Op>
-  static void for_row(const TapePlan& plan, int k, Op op) {
-    if (plan.narrow[k]) {
-      const int from = plan.window[k];
-      for (int i = from; i < from + TapePlan::kNarrow; ++i) op(i);
-    } else {
-      for (int i = 0; i < W; ++i) op(i);
-    }
-  }
-
-  // half += s * t_p t_q^T over the operands' ranges.
-  template <int W>
-  static void outer(const TapePlan& plan, double s, int p, int q, const double* t, double* half) {
-    if (s == 0.0) return;
-    const double* tp = row<W>(t, p);
-    const double* tq = row<W>(t, q);
-    const int qlo = plan.lo[q], qhi = plan.hi[q];
-    for (int i = plan.lo[p]; i < plan.hi[p]; ++i) {
-      const double si = s * tp[i];
-      double* h = half + i * W;
-      for (int j = qlo; j < qhi; ++j) h[j] += si * tq[j];
-    }
-  }
+  static double evaluate(const TapeNode& n, const double* v);
 
   // First and second partial derivatives of a node with respect to its operands a and b.
   struct Partials {
@@ -465,146 +217,9 @@ class TapeProgram {
     return order;
   }
 
-  static bool nonlinear(TapeOp op) {
-    switch (op) {
-      case TapeOp::kAdd:
-      case TapeOp::kSub:
-      case TapeOp::kNeg:
-      case TapeOp::kAddConst:
-      case TapeOp::kMulConst:
-      case TapeOp::kConstMinus:
-      case TapeOp::kAbs:
-      case TapeOp::kFloor:
-      case TapeOp::kCeil:
-      case TapeOp::kInput:
-        return false;
-      default:
-        return true;
-    }
-  }
+  static bool nonlinear(TapeOp op);
 
-  static Partials partials(const TapeNode& n, const double* v, int k) {
-    Partials d;
-    const double x = n.a >= 0 ? v[n.a] : 0.0;
-    const double z = v[k];
-    switch (n.op) {
-      case TapeOp::kNeg:
-        d.a = -1.0;
-        break;
-      case TapeOp::kMulConst:
-        d.a = n.c;
-        break;
-      case TapeOp::kConstMinus:
-        d.a = -1.0;
-        break;
-      case TapeOp::kConstDiv: {  // c / x
-        const double inv = 1.0 / x;
-        d.a = -z * inv;
-        d.aa = 2.0 * z * inv * inv;
-        break;
-      }
-      case TapeOp::kMul:
-        d.a = v[n.b];
-        d.b = x;
-        d.ab = 1.0;
-        break;
-      case TapeOp::kDiv: {  // x / y
-        const double inv = 1.0 / v[n.b];
-        d.a = inv;
-        d.b = -z * inv;
-        d.ab = -inv * inv;
-        d.bb = 2.0 * z * inv * inv;
-        break;
-      }
-      case TapeOp::kSin:
-        d.a = std::cos(x);
-        d.aa = -z;
-        break;
-      case TapeOp::kCos:
-        d.a = -std::sin(x);
-        d.aa = -z;
-        break;
-      case TapeOp::kTan:
-        d.a = 1.0 + z * z;
-        d.aa = 2.0 * z * d.a;
-        break;
-      case TapeOp::kAsin: {
-        const double s = 1.0 - x * x;
-        d.a = 1.0 / std::sqrt(s);
-        d.aa = x * d.a / s;
-        break;
-      }
-      case TapeOp::kAcos: {
-        const double s = 1.0 - x * x;
-        d.a = -1.0 / std::sqrt(s);
-        d.aa = x * d.a / s;
-        break;
-      }
-      case TapeOp::kAtan:
-        d.a = 1.0 / (1.0 + x * x);
-        d.aa = -2.0 * x * d.a * d.a;
-        break;
-      case TapeOp::kSinh:
-        d.a = std::cosh(x);
-        d.aa = z;
-        break;
-      case TapeOp::kCosh:
-        d.a = std::sinh(x);
-        d.aa = z;
-        break;
-      case TapeOp::kTanh:
-        d.a = 1.0 - z * z;
-        d.aa = -2.0 * z * d.a;
-        break;
-      case TapeOp::kExp:
-        d.a = z;
-        d.aa = z;
-        break;
-      case TapeOp::kLog:
-        d.a = 1.0 / x;
-        d.aa = -d.a * d.a;
-        break;
-      case TapeOp::kSqrt:
-        d.a = 0.5 / z;
-        d.aa = -0.25 / (z * x);
-        break;
-      case TapeOp::kAbs:
-        d.a = x > 0 ? 1.0 : (x < 0 ? -1.0 : 0.0);
-        break;
-      case TapeOp::kPowConst:
-        d.a = n.c * std::pow(x, n.c - 1.0);
-        d.aa = n.c * (n.c - 1.0) * std::pow(x, n.c - 2.0);
-        break;
-      case TapeOp::kConstPow: {  // c ^ x
-        const double lc = n.c > 0 ? std::log(n.c) : 0.0;
-        d.a = z * lc;
-        d.aa = z * lc * lc;
-        break;
-      }
-      case TapeOp::kPow: {  // x ^ y = exp(y log x)
-        const double y = v[n.b], lx = std::log(x);
-        d.a = y * z / x;
-        d.b = z * lx;
-        d.aa = y * (y - 1.0) * z / (x * x);
-        d.ab = z / x * (1.0 + y * lx);
-        d.bb = z * lx * lx;
-        break;
-      }
-      case TapeOp::kAtan2: {  // atan2(y, x): operand a is y, b is x
-        const double yy = n.a >= 0 ? x : n.c, xx = n.b >= 0 ? v[n.b] : n.c;
-        const double r2 = xx * xx + yy * yy, r4 = r2 * r2;
-        d.a = xx / r2;
-        d.b = -yy / r2;
-        d.aa = -2.0 * xx * yy / r4;
-        d.bb = 2.0 * xx * yy / r4;
-        d.ab = (yy * yy - xx * xx) / r4;
-        break;
-      }
-      default:
-        break;
-    }
-    return d;
-  }
+  static Partials partials(const TapeNode& n, const double* v, int k);
 
   struct Run {
     TapeOp op;

@@ -347,6 +347,21 @@ DCOL_VECTOR_CLONES bool TapeProgram::forward(const double* z, double* v, const T
           for_row<W>(*plan, k, tz, ta, ta, [=](double a, double) { return c * a; });
         }
         break;
+      case TapeOp::kSin:
+      case TapeOp::kCos:
+        // The value and the slope together: one sincos instead of a sin and a cos.
+        for (int k = run.begin; k < run.end; ++k) {
+          const TapeNode& n = nodes_[k];
+          const double a = v[n.a], sine = std::sin(a), cosine = std::cos(a);
+          const bool is_sine = run.op == TapeOp::kSin;
+          v[k] = is_sine ? sine : cosine;
+          if (plan == nullptr) continue;
+          const double slope = is_sine ? cosine : -sine;
+          double* tz = row<W>(t, k);
+          const double* ta = row<W>(t, n.a);
+          for_row<W>(*plan, k, tz, ta, ta, [=](double x, double) { return slope * x; });
+        }
+        break;
       default:
         for (int k = run.begin; k < run.end; ++k) {
           const TapeNode& n = nodes_[k];

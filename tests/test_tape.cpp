@@ -54,6 +54,29 @@ struct AllOperations {
   }
 };
 
+// Intermediate values that depend on every run of consecutive inputs, of every length and at
+// every offset, so that their tangents' supports start and end inside and across the tape's
+// chunks of rows; and one output that depends on all inputs.
+template <int N>
+struct SlidingWindows {
+  template <class T>
+  void operator()(const VecIn<T>& z, VecOut<T>& out) const {
+    using std::cos;
+    using std::sin;
+    for (int i = 0; i < N; ++i) out[i] = T(0.0);
+    T all = T(1.0);
+    for (int first = 0; first < N; ++first) {
+      T window = z[first];
+      for (int last = first + 1; last < N && last < first + 6; ++last) {
+        window = window * z[last] + sin(z[last] - z[first]);
+        out[(first + last) % N] += cos(window) / (2.0 + window * window);
+      }
+      all = all * (1.0 + 0.1 * z[first]);
+    }
+    out[N] = all;
+  }
+};
+
 // Branches on its input: the tape records the branch it saw and must not be used on the other.
 struct Branching {
   template <class T>
@@ -145,6 +168,26 @@ TEST(Tape, EveryOperationAgreesWithDuals) {
     for (int i = 0; i < 8; ++i) w[i] = u(rng);
     expect_same_derivatives(taped, duals, z, w, 1e-12);
   }
+}
+
+// Rows of 16 and of 32 doubles, computed in chunks: supports at every offset and width.
+template <int N>
+void expect_windows_agree() {
+  const auto [taped, duals] = both("windows", N, N + 1, SlidingWindows<N>{});
+  ASSERT_TRUE(taped.taped());
+  std::mt19937 rng(N);
+  std::uniform_real_distribution<double> u(-0.9, 0.9);
+  for (int trial = 0; trial < 5; ++trial) {
+    Eigen::VectorXd z(N), w(N + 1);
+    for (int i = 0; i < N; ++i) z[i] = u(rng);
+    for (int i = 0; i <= N; ++i) w[i] = u(rng);
+    expect_same_derivatives(taped, duals, z, w, 1e-12);
+  }
+}
+
+TEST(Tape, SupportsAtEveryOffsetAgreeWithDuals) {
+  expect_windows_agree<13>();
+  expect_windows_agree<27>();
 }
 
 TEST(Tape, EigenDecompositionAgreesWithDuals) {

@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "dcol/core/error.hpp"
@@ -105,6 +106,34 @@ TEST(Writers, JsonRoundTripsAndCanStartAnotherSolve) {
     EXPECT_NEAR(again.objective, dcol::models::BrachistochroneOptimum{}.final_time(), 1e-7);
     std::remove(path.c_str());
   }
+}
+
+// JSON has no infinity: an absent control bound is written as null and read back as -inf or +inf
+// (not NaN), with the finite bound kept exactly.
+TEST(Writers, AbsentControlBoundsReadBackInfinite) {
+  auto s = solved(Scheme::kHermiteSimpsonSeparated);
+  const double inf = std::numeric_limits<double>::infinity();
+  s.phases[0].control_lower = VectorXd::Constant(1, -inf);
+  s.phases[0].control_upper = VectorXd::Constant(1, 2.5);
+  const std::string path = ::testing::TempDir() + "/dcol_result_bounds.json";
+  {
+    std::ofstream f(path);
+    dcol::solution::write_json(f, s);
+  }
+  auto r = dcol::solution::read_json(path);
+  ASSERT_EQ(r.phases[0].control_lower.size(), 1);
+  EXPECT_EQ(r.phases[0].control_lower[0], -inf);
+  EXPECT_EQ(r.phases[0].control_upper[0], 2.5);
+  s.phases[0].control_lower[0] = -1.0;
+  s.phases[0].control_upper[0] = inf;
+  {
+    std::ofstream f(path);
+    dcol::solution::write_json(f, s);
+  }
+  r = dcol::solution::read_json(path);
+  EXPECT_EQ(r.phases[0].control_lower[0], -1.0);
+  EXPECT_EQ(r.phases[0].control_upper[0], inf);
+  std::remove(path.c_str());
 }
 
 // A saved result restarts a solve as the in-memory solution would: the same values and the same

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "../internal/yaml_file.hpp"
 #include "dcol/core/error.hpp"
@@ -126,6 +127,17 @@ VectorXd vector(const std::string& path, const YAML::Node& n) {
   return v;
 }
 
+// Bounds of a variable: JSON has no infinity, so the writer gives an absent bound (+-inf) as null,
+// which reads back as `absent` (-inf for a lower bound, +inf for an upper one).
+VectorXd bounds(const std::string& path, const YAML::Node& n, double absent) {
+  if (!n.IsSequence()) fail(path, n, "expected an array of numbers or nulls");
+  VectorXd v(n.size());
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    v[static_cast<Index>(i)] = n[i].IsNull() ? absent : number(path, n[i]);
+  }
+  return v;
+}
+
 MatrixXd matrix(const std::string& path, const YAML::Node& n, Index rows) {
   if (!n.IsSequence() || static_cast<Index>(n.size()) != rows) {
     fail(path, n, "expected " + std::to_string(rows) + " rows");
@@ -239,8 +251,9 @@ Solution read_json(const std::string& path, bool multipliers) {
     if (nu == 0) p.controls.resize(0, nodes);
     // Optional: older files have no control bounds.
     if (ph["control_lower"].IsDefined() && ph["control_upper"].IsDefined()) {
-      p.control_lower = vector(path, ph["control_lower"]);
-      p.control_upper = vector(path, ph["control_upper"]);
+      const double inf = std::numeric_limits<double>::infinity();
+      p.control_lower = bounds(path, ph["control_lower"], -inf);
+      p.control_upper = bounds(path, ph["control_upper"], inf);
       if (p.control_lower.size() != nu || p.control_upper.size() != nu) {
         fail(path, ph, "control bounds need one entry per control");
       }

@@ -9,8 +9,13 @@
 namespace dcol::ad {
 namespace {
 
+// Node k's row in an array of tangents of W doubles per node.
 template <int W>
-const double* tangent_row(const double* t, int k) {
+double* row(double* t, int k) {
+  return t + static_cast<long>(k) * W;
+}
+template <int W>
+const double* row(const double* t, int k) {
   return t + static_cast<long>(k) * W;
 }
 
@@ -31,8 +36,8 @@ template <int W>
 DCOL_ALWAYS_INLINE inline void outer(const TapePlan& plan, double s, int p, int q, const double* t,
                                      double* __restrict half) {
   if (s == 0.0) return;
-  const double* __restrict tp = tangent_row<W>(t, p);
-  const double* __restrict tq = tangent_row<W>(t, q);
+  const double* __restrict tp = row<W>(t, p);
+  const double* __restrict tq = row<W>(t, q);
   const int qbegin = plan.begin[q], qend = plan.end[q];
   for (int i = plan.lo[p]; i < plan.hi[p]; ++i) {
     const double si = s * tp[i];

@@ -130,10 +130,9 @@ VectorXd vector(const std::string& path, const YAML::Node& n) {
 // Bounds of a variable: JSON has no infinity, so the writer gives an absent bound (+-inf) as null,
 // which reads back as `absent` (-inf for a lower bound, +inf for an upper one).
 VectorXd bounds(const std::string& path, const YAML::Node& n, double absent) {
-  if (!n.IsSequence()) fail(path, n, "expected an array of numbers or nulls");
-  VectorXd v(n.size());
+  VectorXd v = vector(path, n);
   for (std::size_t i = 0; i < n.size(); ++i) {
-    v[static_cast<Index>(i)] = n[i].IsNull() ? absent : number(path, n[i]);
+    if (n[i].IsNull()) v[static_cast<Index>(i)] = absent;
   }
   return v;
 }

@@ -6,8 +6,8 @@
 //   hessian      the Hessian of a weighted sum of the outputs: first-order adjoints by a reverse
 //                sweep, then every nonlinear node's second partials in its operands' tangents.
 // The caller owns the arrays (TapeBuffers), so evaluation allocates nothing. Arrays of tangents
-// hold one row of W doubles per node (W >= the plan's width, a compile-time constant so that the
-// row loops have fixed length); entries outside a node's range are zero.
+// hold one row of W doubles per node (W >= the plan's width, a compile-time constant, a whole
+// number of TapePlan::kChunk); entries outside a node's range are zero.
 #pragma once
 
 #include <algorithm>
@@ -151,15 +151,6 @@ class TapeProgram {
                double* abar, double* half) const;
 
  private:
-  template <int W>
-  static double* row(double* a, int k) {
-    return a + static_cast<long>(k) * W;
-  }
-  template <int W>
-  static const double* row(const double* a, int k) {
-    return a + static_cast<long>(k) * W;
-  }
-
   bool guards_hold(const double* v) const;
 
   static double evaluate(const TapeNode& n, const double* v);

@@ -1,2 +1,3 @@
 add_subdirectory(examples)
 add_subdirectory(dcol)
+add_subdirectory(tapes)

@@ -49,11 +49,12 @@ void BM_DynamicsDouble(benchmark::State& state) {
 }
 BENCHMARK(BM_DynamicsDouble);
 
-// Argument 1: the recorded tape (the default); 0: dual numbers only.
+// Argument 2: the recorded tape through its compiled sweeps (the default, src/models/
+// shuttle_arm_tape.cpp); 1: the tape interpreted; 0: dual numbers only.
 dcol::ad::VectorFunction point_function(const benchmark::State& state) {
   return dcol::ad::make_ad_function("shuttle_arm", 16, 12,
                                     PointFunction{dcol::models::ShuttleArm()},
-                                    dcol::ad::AdOptions{state.range(0) != 0});
+                                    dcol::ad::AdOptions{state.range(0) > 0, state.range(0) > 1});
 }
 
 void BM_Jacobian(benchmark::State& state) {
@@ -68,7 +69,7 @@ void BM_Jacobian(benchmark::State& state) {
   }
   state.counters["nonzeros"] = static_cast<double>(jac.size());
 }
-BENCHMARK(BM_Jacobian)->ArgName("tape")->Arg(1)->Arg(0);
+BENCHMARK(BM_Jacobian)->ArgName("tape")->Arg(2)->Arg(1)->Arg(0);
 
 void BM_HessianOfLagrangian(benchmark::State& state) {
   const auto f = point_function(state);
@@ -83,7 +84,7 @@ void BM_HessianOfLagrangian(benchmark::State& state) {
   }
   state.counters["nonzeros"] = static_cast<double>(hess.size());
 }
-BENCHMARK(BM_HessianOfLagrangian)->ArgName("tape")->Arg(1)->Arg(0);
+BENCHMARK(BM_HessianOfLagrangian)->ArgName("tape")->Arg(2)->Arg(1)->Arg(0);
 
 void BM_IterationDerivatives(benchmark::State& state) {
   dcol::models::ShuttleProblemOptions options;

@@ -5,6 +5,7 @@ add_library(dcol SHARED
   nlp/ipopt_solver.cpp
   linalg/sparse_ldlt.cpp
   ad/tape_program.cpp
+  ad/compiled_tape.cpp
   seed/axis_return.cpp
   seed/circle.cpp
   seed/clearance.cpp
@@ -19,6 +20,7 @@ add_library(dcol SHARED
   seed/joint_bounds.cpp
   seed/rest_to_rest.cpp
   models/shuttle_arm.cpp
+  models/shuttle_arm_tape.cpp
   models/shuttle_problems.cpp
   models/shuttle_seed.cpp
   ocp/phase.cpp
@@ -50,6 +52,9 @@ add_library(dcol SHARED
   models/shuttle_hull.cpp
 )
 add_library(dcol::dcol ALIAS dcol)
+# Generated straight-line code (apps/tapes): -O2 vectorises its fixed-length loops as well as -O3
+# does, in a fraction of the compile time.
+set_source_files_properties(models/shuttle_arm_tape.cpp PROPERTIES COMPILE_OPTIONS -O2)
 target_include_directories(dcol PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>

@@ -10,6 +10,22 @@ endfunction()
 
 dcol_add_test(ad)
 dcol_add_test(tape)
+# Compiled tapes: the sweeps of tape_functions.hpp's functions are written at build time and
+# built into the test, which compares them with the interpreter.
+add_executable(write_test_tapes write_test_tapes.cpp)
+target_link_libraries(write_test_tapes PRIVATE dcol dcol_warnings)
+set(test_tape_dir ${CMAKE_CURRENT_BINARY_DIR}/compiled_tapes)
+set(test_tapes ${test_tape_dir}/all_operations_tape.cpp ${test_tape_dir}/windows13_tape.cpp
+               ${test_tape_dir}/windows27_tape.cpp ${test_tape_dir}/branching_tape.cpp)
+add_custom_command(OUTPUT ${test_tapes}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${test_tape_dir}
+  COMMAND write_test_tapes ${test_tape_dir}
+  DEPENDS write_test_tapes
+  COMMENT "Writing the compiled tapes of the test functions")
+dcol_add_test(compiled_tape ${test_tapes})
+set_source_files_properties(${test_tapes} PROPERTIES COMPILE_OPTIONS -O2)
+target_include_directories(test_compiled_tape PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_compiled_tape PRIVATE DCOL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 dcol_add_test(thread_pool)
 dcol_add_test(sparse_ldlt)
 dcol_add_test(pardiso_interface)

@@ -75,4 +75,10 @@ ocp::Problem shuttle_min_time(const ShuttleArm& arm, const ShuttleProblemOptions
   return problem;
 }
 
+std::string shuttle_arm_tape_source() {
+  const ocp::Problem problem = shuttle_min_energy(ShuttleArm(), ShuttleProblemOptions());
+  return problem.phase(0).dynamics().tape_source(
+      "the shuttle-arm dynamics of data/models/shuttle_arm.yaml");
+}
+
 }  // namespace dcol::models

@@ -20,6 +20,7 @@
 #include <utility>
 #include <vector>
 
+#include "dcol/ad/compiled_tape.hpp"
 #include "dcol/ad/dual.hpp"
 #include "dcol/ad/dual2.hpp"
 #include "dcol/ad/tape.hpp"
@@ -61,6 +62,14 @@ class FunctionImpl {
   // (a caller with a workspace per point gains from it only while the workspaces stay in cache:
   // the transcription keeps one per thread instead).
   virtual bool hessian_reuses_jacobian() const { return false; }
+  // Whether the tape's sweeps run compiled code (compiled_tape.hpp) rather than the interpreter.
+  virtual bool compiled() const { return false; }
+  // C++ source of the tape's compiled sweeps, or empty when the function has no tape, or its
+  // Jacobian and Hessian sweep along different directions.
+  virtual std::string tape_source(const std::string& name) const {
+    (void)name;
+    return {};
+  }
 
  protected:
   FunctionImpl(std::string name, int num_inputs, int num_outputs)
@@ -98,6 +107,10 @@ class VectorFunction {
   const SparsityPattern& hessian_pattern() const { return impl_->hessian_pattern(); }
   bool taped() const { return impl_->taped(); }
   bool hessian_reuses_jacobian() const { return impl_->hessian_reuses_jacobian(); }
+  bool compiled() const { return impl_->compiled(); }
+  std::string tape_source(const std::string& source_name) const {
+    return impl_->tape_source(source_name);
+  }
 
   Workspace make_workspace() const { return Workspace(impl_->make_workspace()); }
   void eval(Workspace& ws, const double* z, double* out) const { impl_->eval(ws.get(), z, out); }
@@ -116,6 +129,9 @@ class VectorFunction {
 struct AdOptions {
   // Record a tape where the function allows it (see above); false: dual numbers only.
   bool tape = true;
+  // Run a recorded tape through its compiled sweeps when they are registered (compiled_tape.hpp);
+  // false: always interpret it.
+  bool compiled = true;
 };
 
 namespace detail {
@@ -245,11 +261,16 @@ class AdFunction final : public FunctionImpl {
     trace();
     plan_jacobian();
     plan_hessian();
-    if (options.tape) record_tape();
+    if (options.tape) record_tape(options.compiled);
   }
 
   bool taped() const override { return tape_ != nullptr; }
   bool hessian_reuses_jacobian() const override { return tape_ != nullptr && shared_tangents_; }
+  bool compiled() const override { return compiled_ != nullptr; }
+  std::string tape_source(const std::string& name) const override {
+    if (tape_ == nullptr || !shared_tangents_) return {};
+    return compiled_tape_source(*tape_, tape_jacobian_, tape_stride_, name);
+  }
 
   std::unique_ptr<FunctionWorkspace> make_workspace() const override {
     auto ws = std::make_unique<AdWorkspace>();
@@ -429,7 +450,7 @@ class AdFunction final : public FunctionImpl {
 
   // Records the tape at the first nominal point where the function does not throw. No tape when
   // the function reads plain values from its scalars or the tape would be too large.
-  void record_tape() {
+  void record_tape(bool use_compiled) {
     const int n = num_inputs_, m = num_outputs_;
     for (int trial = 0; trial < 8; ++trial) {
       Tape tape;
@@ -465,6 +486,10 @@ class AdFunction final : public FunctionImpl {
         tape_direction_[jacobian_directions[d]] = d;
       }
       tape_ = std::move(program);
+      if (use_compiled && shared_tangents_) {
+        compiled_ = find_compiled_tape(tape_->fingerprint(tape_jacobian_, tape_stride_),
+                                       tape_stride_, tape_->size());
+      }
       return;
     }
   }
@@ -475,8 +500,7 @@ class AdFunction final : public FunctionImpl {
       constexpr int W = decltype(c)::value;
       TapeBuffers& b = *ws.tape;
       ws.tangents_valid = false;
-      if (!tape_->template forward<W>(z, b.values.data(), &tape_jacobian_,
-                                      b.jacobian_tangents.data())) {
+      if (!forward_sweep<W>(tape_jacobian_, z, b.values.data(), b.jacobian_tangents.data())) {
         return;
       }
       remember_tangents(ws, z);
@@ -490,6 +514,15 @@ class AdFunction final : public FunctionImpl {
       ok = true;
     });
     return ok;
+  }
+
+  // The tape's forward sweep with `plan`, compiled when it can be (then the plan is the shared
+  // one).
+  template <int W>
+  bool forward_sweep(const TapePlan& plan, const double* z, double* v, double* t) const {
+    if (compiled_ == nullptr) return tape_->template forward<W>(z, v, &plan, t);
+    compiled_->forward(z, v, t);
+    return tape_->guards_hold(v);
   }
 
   // With shared tangents the Jacobian's buffers hold z's values and tangents from now on.
@@ -514,12 +547,16 @@ class AdFunction final : public FunctionImpl {
           std::memcmp(z, ws.tangents_at.data(), sizeof(double) * ws.tangents_at.size()) == 0;
       if (!reuse) {
         ws.tangents_valid = false;
-        if (!tape_->template forward<W>(z, b.values.data(), &tape_hessian_, tangents)) return;
+        if (!forward_sweep<W>(tape_hessian_, z, b.values.data(), tangents)) return;
         remember_tangents(ws, z);
       }
       double* half = b.hessian_half.data();
-      tape_->template hessian<W>(tape_hessian_, b.values.data(), tangents, weights,
-                                 b.adjoints.data(), half);
+      if (compiled_ != nullptr) {
+        compiled_->hessian(b.values.data(), tangents, weights, b.adjoints.data(), half);
+      } else {
+        tape_->template hessian<W>(tape_hessian_, b.values.data(), tangents, weights,
+                                   b.adjoints.data(), half);
+      }
       for (int e = 0; e < static_cast<int>(hessian_pattern_.size()); ++e) {
         const int r = tape_direction_[hessian_pattern_[e].row];
         const int c = tape_direction_[hessian_pattern_[e].col];
@@ -605,6 +642,7 @@ class AdFunction final : public FunctionImpl {
   int tape_stride_ = 4;              // doubles per node in the tape's rows
   // The Hessian's directions are the Jacobian's: one forward sweep serves both at a point.
   bool shared_tangents_ = false;
+  const CompiledTape* compiled_ = nullptr;  // registered sweeps of tape_ with the shared plan
 };
 
 }  // namespace detail

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cstdint>
 #include <vector>
 
 #include "dcol/ad/tape.hpp"
@@ -150,16 +151,18 @@ class TapeProgram {
   void hessian(const TapePlan& plan, const double* v, const double* t, const double* weights,
                double* abar, double* half) const;
 
- private:
+  // Whether every guard has its recorded outcome at the values v.
   bool guards_hold(const double* v) const;
 
-  static double evaluate(const TapeNode& n, const double* v);
+  // The nodes in evaluation order (operands refer to positions in it).
+  const std::vector<TapeNode>& nodes() const { return nodes_; }
 
-  // First and second partial derivatives of a node with respect to its operands a and b.
-  struct Partials {
-    double a = 0.0, b = 0.0, aa = 0.0, ab = 0.0, bb = 0.0;
-  };
+  // A 64-bit hash of everything the sweeps with `plan` and rows of `width` depend on: the nodes
+  // with their constants' bits, the guards, inputs, outputs and the plan's directions. A compiled
+  // tape (compiled_tape.hpp) is used only for a program and plan of equal fingerprint.
+  std::uint64_t fingerprint(const TapePlan& plan, int width) const;
 
+ private:
   // An order of the needed nodes that respects dependencies and keeps nodes of one operation
   // together: a list schedule that goes on with the current operation while any is ready. The
   // interpreter then switches once per run instead of once per node, which a branch predictor
@@ -207,10 +210,6 @@ class TapeProgram {
     }
     return order;
   }
-
-  static bool nonlinear(TapeOp op);
-
-  static Partials partials(const TapeNode& n, const double* v, int k);
 
   struct Run {
     TapeOp op;

@@ -8,6 +8,8 @@
 // torque_bound^2 t_f, time by the guess.
 #pragma once
 
+#include <string>
+
 #include "dcol/geometry/point_box_distance.hpp"
 #include "dcol/models/shuttle_arm.hpp"
 #include "dcol/ocp/problem.hpp"
@@ -47,5 +49,9 @@ struct ShuttleProblemOptions {
 
 ocp::Problem shuttle_min_energy(const ShuttleArm& arm, const ShuttleProblemOptions& options);
 ocp::Problem shuttle_min_time(const ShuttleArm& arm, const ShuttleProblemOptions& options);
+
+// The C++ source of the compiled sweeps of the default model's dynamics tape, as the problems
+// above differentiate it (dcol/ad/compiled_tape.hpp); shipped as src/models/shuttle_arm_tape.cpp.
+std::string shuttle_arm_tape_source();
 
 }  // namespace dcol::models

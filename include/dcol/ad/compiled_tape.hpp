@@ -1,0 +1,49 @@
+// Compiled tapes: a tape program's forward and Hessian sweeps (tape_program.hpp) written out as
+// straight-line C++ for one plan and row width, compiled with the program that uses it.
+//
+// The interpreter reads every node, its operands and its chunk range from memory and loops over
+// a variable number of chunks; the compiled sweeps have all of that as constants, so each row is
+// a few vector instructions. They compute exactly what the interpreter computes (the same
+// operations in the same order), bit for bit.
+//
+// make_ad_function looks a compiled tape up by the program's fingerprint when it records a tape,
+// and uses it when one is registered; otherwise it interprets. So a compiled tape that no longer
+// matches its model (other parameters, a changed model) is never used: it is only not faster.
+// To compile a function's tape: write compiled_tape_source(...) (VectorFunction::tape_source) to
+// a .cpp file and build it into the program; its static registration does the rest.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "dcol/ad/tape_program.hpp"
+
+namespace dcol::ad {
+
+struct CompiledTape {
+  std::uint64_t fingerprint = 0;
+  int width = 0;  // doubles per tangent row
+  int nodes = 0;
+  // TapeProgram::forward<width> with the plan: values v and tangents t (guards not checked).
+  void (*forward)(const double* z, double* v, double* t) = nullptr;
+  // TapeProgram::hessian<width> with the plan.
+  void (*hessian)(const double* v, const double* t, const double* weights, double* abar,
+                  double* half) = nullptr;
+};
+
+// Makes a compiled tape known; a generated file does so from a static CompiledTapeRegistration.
+void register_compiled_tape(const CompiledTape& tape);
+
+// The registered compiled tape of this fingerprint, width and size, or nullptr.
+const CompiledTape* find_compiled_tape(std::uint64_t fingerprint, int width, int nodes);
+
+struct CompiledTapeRegistration {
+  explicit CompiledTapeRegistration(const CompiledTape& tape) { register_compiled_tape(tape); }
+};
+
+// C++ source of the sweeps of `program` with `plan` and rows of `width` doubles, registering
+// itself under the program's fingerprint. `name` goes into the file's comment only.
+std::string compiled_tape_source(const TapeProgram& program, const TapePlan& plan, int width,
+                                 const std::string& name);
+
+}  // namespace dcol::ad

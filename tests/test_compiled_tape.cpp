@@ -92,6 +92,62 @@ TEST(CompiledTape, AcrossARecordedBranchTheDualsAnswer) {
   }
 }
 
+// A Hessian from the memo of a Jacobian at the same point equals one computed afresh, bit for bit,
+// in another workspace; at another point the memo is ignored; and it is really read.
+TEST(CompiledTape, MemoOfAJacobianServesTheHessianAtItsPointOnly) {
+  const VectorFunction f = dcol::ad::make_ad_function(
+      "shuttle arm", 16, 12, dcol::test::ShuttlePoint{dcol::models::ShuttleArm()});
+  ASSERT_TRUE(f.compiled());
+  ASSERT_GT(f.memo_size(), 0);
+  EXPECT_EQ(dcol::ad::make_ad_function("shuttle arm", 16, 12,
+                                       dcol::test::ShuttlePoint{dcol::models::ShuttleArm()},
+                                       AdOptions{true, false})
+                .memo_size(),
+            0);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::VectorXd z(16), other(16), w(12);
+  for (int i = 0; i < 16; ++i) z[i] = u(rng), other[i] = u(rng);
+  for (int i = 0; i < 12; ++i) w[i] = u(rng);
+  const Derivatives at_z = derivatives(f, z, w), at_other = derivatives(f, other, w);
+
+  std::vector<double> memo(f.memo_size());
+  auto jacobian_ws = f.make_workspace(), hessian_ws = f.make_workspace();
+  Eigen::VectorXd out(12), jac(f.jacobian_pattern().size()), hess(f.hessian_pattern().size());
+  f.jacobian(jacobian_ws, z.data(), out.data(), jac.data(), memo.data());
+  EXPECT_EQ(jac, at_z.jac);
+  f.hessian(hessian_ws, z.data(), w.data(), hess.data(), memo.data());
+  EXPECT_EQ(hess, at_z.hess);
+  f.hessian(hessian_ws, other.data(), w.data(), hess.data(), memo.data());
+  EXPECT_EQ(hess, at_other.hess);
+
+  // Values and packed rows follow the flag and z: spoiling them changes the Hessian at z.
+  for (std::size_t i = 1 + 16; i < memo.size(); ++i) memo[i] *= 2.0;
+  auto fresh_ws = f.make_workspace();
+  f.hessian(fresh_ws, z.data(), w.data(), hess.data(), memo.data());
+  EXPECT_NE(hess, at_z.hess);
+}
+
+// Across a recorded branch the Jacobian comes from the duals and leaves no memo behind.
+TEST(CompiledTape, NoMemoAcrossARecordedBranch) {
+  const VectorFunction f = dcol::ad::make_ad_function("branching", 2, 2, dcol::test::Branching{});
+  const VectorFunction duals =
+      dcol::ad::make_ad_function("branching", 2, 2, dcol::test::Branching{}, AdOptions{false});
+  ASSERT_TRUE(f.compiled());
+  const Eigen::Vector2d w(0.7, -1.3);
+  for (const Eigen::Vector2d& z : {Eigen::Vector2d(0.5, 1.5), Eigen::Vector2d(-0.5, 1.5),
+                                   Eigen::Vector2d(0.5, -1.5), Eigen::Vector2d(-0.5, -1.5)}) {
+    std::vector<double> memo(f.memo_size(), 0.0);
+    auto ws = f.make_workspace();
+    Eigen::VectorXd out(2), jac(f.jacobian_pattern().size()), hess(f.hessian_pattern().size());
+    f.jacobian(ws, z.data(), out.data(), jac.data(), memo.data());
+    f.hessian(ws, z.data(), w.data(), hess.data(), memo.data());
+    const Derivatives expected = derivatives(duals, z, w);
+    EXPECT_TRUE(jac.isApprox(expected.jac, 1e-14)) << z.transpose();
+    EXPECT_TRUE(hess.isApprox(expected.hess, 1e-14)) << z.transpose();
+  }
+}
+
 std::string file_text(const std::string& path) {
   std::ifstream file(path);
   std::stringstream text;

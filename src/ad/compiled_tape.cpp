@@ -104,7 +104,20 @@ std::string literal(double x) {
 class SourceWriter {
  public:
   SourceWriter(const TapeProgram& program, const TapePlan& plan, int width)
-      : program_(program), plan_(plan), width_(width) {}
+      : program_(program), plan_(plan), width_(width), packed_at_(program.size(), -1) {
+    const std::vector<TapeNode>& nodes = program.nodes();
+    for (const TapeNode& n : nodes) {
+      if (n.op == TapeOp::kInput || !tape_nonlinear(n.op)) continue;
+      for (int operand : {n.a, n.b}) {
+        if (operand >= 0 && moves(operand)) packed_at_[operand] = 0;
+      }
+    }
+    for (int k = 0; k < program.size(); ++k) {
+      if (packed_at_[k] < 0) continue;
+      packed_at_[k] = packed_;
+      packed_ += plan.end[k] - plan.begin[k];
+    }
+  }
 
   std::string write(const std::string& name) {
     const std::uint64_t fingerprint = program_.fingerprint(plan_, width_);
@@ -122,7 +135,7 @@ class SourceWriter {
     forward();
     hessian();
     out_ << "const dcol::ad::CompiledTapeRegistration registration({" << fingerprint << "ull, "
-         << width_ << ", " << program_.size() << ", &forward, &hessian});\n\n"
+         << width_ << ", " << program_.size() << ", " << packed_ << ", &forward, &hessian});\n\n"
          << "}  // namespace\n// clang-format on\n";
     return out_.str();
   }
@@ -137,17 +150,28 @@ class SourceWriter {
   }
 
   // t[k's row] = expression over k's chunks; `expression` uses i for the position in the row.
+  // A row the reverse sweep reads is also copied to the packed rows.
   void tangent_row(int k, const std::string& expression) {
     if (!moves(k)) return;
     out_ << "  for (int i = " << plan_.begin[k] << "; i < " << plan_.end[k] << "; ++i) t[" << row(k)
          << " + i] = " << expression << ";\n";
+    pack(k);
+  }
+  void pack(int k) {
+    if (packed_at_[k] < 0) return;
+    out_ << "  for (int i = " << plan_.begin[k] << "; i < " << plan_.end[k] << "; ++i) packed["
+         << packed_at_[k] - plan_.begin[k] << " + i] = t[" << row(k) << " + i];\n";
+  }
+  // Position i of node p's row in the packed rows.
+  std::string packed_of(int p, const char* i) const {
+    return "packed[" + std::to_string(packed_at_[p] - plan_.begin[p]) + " + " + i + "]";
   }
   std::string t_of(int node) const { return "t[" + std::to_string(row(node)) + " + i]"; }
   static std::string v_of(int node) { return "v[" + std::to_string(node) + "]"; }
 
   void forward() {
     out_ << "DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v, "
-            "double* __restrict t) {\n";
+            "double* __restrict t, double* __restrict packed) {\n";
     const std::vector<TapeNode>& nodes = program_.nodes();
     for (int k = 0; k < program_.size(); ++k) {
       const TapeNode& n = nodes[k];
@@ -155,7 +179,10 @@ class SourceWriter {
       switch (n.op) {
         case TapeOp::kInput:
           out_ << value << "z[" << n.a << "];\n";
-          if (moves(k)) out_ << "  t[" << row(k) + plan_.direction_of_node[k] << "] = 1.0;\n";
+          if (moves(k)) {
+            out_ << "  t[" << row(k) + plan_.direction_of_node[k] << "] = 1.0;\n";
+            pack(k);
+          }
           break;
         case TapeOp::kAdd:
           out_ << value << v_of(n.a) << " + " << v_of(n.b) << ";\n";
@@ -216,16 +243,16 @@ class SourceWriter {
     out_ << "    {\n    const double s = " << s << ";\n"
          << "    if (s != 0.0) {\n"
          << "      for (int i = " << plan_.lo[p] << "; i < " << plan_.hi[p] << "; ++i) {\n"
-         << "        const double si = s * t[" << row(p) << " + i];\n"
+         << "        const double si = s * " << packed_of(p, "i") << ";\n"
          << "        for (int j = " << plan_.begin[q] << "; j < " << plan_.end[q]
-         << "; ++j) half[i * " << width_ << " + j] += si * t[" << row(q) << " + j];\n"
+         << "; ++j) half[i * " << width_ << " + j] += si * " << packed_of(q, "j") << ";\n"
          << "      }\n    }\n    }\n";
   }
 
   void hessian() {
     out_ << "DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __restrict "
-            "t, const double* __restrict weights, double* __restrict abar, double* __restrict "
-            "half) {\n"
+            "packed, const double* __restrict weights, double* __restrict abar, double* "
+            "__restrict half) {\n"
          << "  for (int k = 0; k < " << program_.size() << "; ++k) abar[k] = 0.0;\n"
          << "  for (int i = 0; i < " << width_ * width_ << "; ++i) half[i] = 0.0;\n";
     for (int i = 0; i < program_.num_outputs(); ++i) {
@@ -280,6 +307,8 @@ class SourceWriter {
   const TapeProgram& program_;
   const TapePlan& plan_;
   int width_;
+  std::vector<int> packed_at_;  // per node: its row's first chunk in the packed rows, or -1
+  int packed_ = 0;
   std::ostringstream out_;
 };
 

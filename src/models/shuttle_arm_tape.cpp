@@ -18,7 +18,7 @@ using dcol::ad::TapePartials;
 using dcol::ad::tape_partials;
 using dcol::ad::tape_value;
 
-DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v, double* __restrict t) {
+DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v, double* __restrict t, double* __restrict packed) {
   v[0] = z[15];
   v[1] = z[14];
   t[29] = 1.0;
@@ -28,36 +28,49 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   t[59] = 1.0;
   v[4] = z[11];
   t[74] = 1.0;
+  for (int i = 8; i < 12; ++i) packed[-8 + i] = t[64 + i];
   v[5] = z[10];
   t[89] = 1.0;
+  for (int i = 8; i < 12; ++i) packed[-4 + i] = t[80 + i];
   v[6] = z[9];
   t[103] = 1.0;
+  for (int i = 4; i < 8; ++i) packed[4 + i] = t[96 + i];
   v[7] = z[8];
   t[120] = 1.0;
+  for (int i = 8; i < 12; ++i) packed[4 + i] = t[112 + i];
   v[8] = z[7];
   t[134] = 1.0;
+  for (int i = 4; i < 8; ++i) packed[12 + i] = t[128 + i];
   v[9] = z[6];
   t[148] = 1.0;
+  for (int i = 4; i < 8; ++i) packed[16 + i] = t[144 + i];
   v[10] = z[5];
   t[161] = 1.0;
+  for (int i = 0; i < 4; ++i) packed[24 + i] = t[160 + i];
   v[11] = z[4];
   t[176] = 1.0;
+  for (int i = 0; i < 4; ++i) packed[28 + i] = t[176 + i];
   v[12] = z[3];
   t[194] = 1.0;
+  for (int i = 0; i < 4; ++i) packed[32 + i] = t[192 + i];
   v[13] = z[2];
   t[213] = 1.0;
+  for (int i = 4; i < 8; ++i) packed[32 + i] = t[208 + i];
   v[14] = z[1];
   t[227] = 1.0;
+  for (int i = 0; i < 4; ++i) packed[40 + i] = t[224 + i];
   v[15] = z[0];
   {
   const double sine = std::sin(v[14]), cosine = std::cos(v[14]);
   v[16] = sine;
   for (int i = 0; i < 4; ++i) t[256 + i] = cosine * t[224 + i];
+  for (int i = 0; i < 4; ++i) packed[44 + i] = t[256 + i];
   }
   {
   const double sine = std::sin(v[13]), cosine = std::cos(v[13]);
   v[17] = sine;
   for (int i = 4; i < 8; ++i) t[272 + i] = cosine * t[208 + i];
+  for (int i = 4; i < 8; ++i) packed[44 + i] = t[272 + i];
   }
   {
   const double sine = std::sin(v[12]), cosine = std::cos(v[12]);
@@ -68,6 +81,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   const double sine = std::sin(v[11]), cosine = std::cos(v[11]);
   v[19] = sine;
   for (int i = 0; i < 4; ++i) t[304 + i] = cosine * t[176 + i];
+  for (int i = 0; i < 4; ++i) packed[52 + i] = t[304 + i];
   }
   {
   const double sine = std::sin(v[10]), cosine = std::cos(v[10]);
@@ -78,31 +92,37 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   const double sine = std::sin(v[14]), cosine = std::cos(v[14]);
   v[21] = cosine;
   for (int i = 0; i < 4; ++i) t[336 + i] = (-sine) * t[224 + i];
+  for (int i = 0; i < 4; ++i) packed[56 + i] = t[336 + i];
   }
   {
   const double sine = std::sin(v[13]), cosine = std::cos(v[13]);
   v[22] = cosine;
   for (int i = 4; i < 8; ++i) t[352 + i] = (-sine) * t[208 + i];
+  for (int i = 4; i < 8; ++i) packed[56 + i] = t[352 + i];
   }
   {
   const double sine = std::sin(v[12]), cosine = std::cos(v[12]);
   v[23] = cosine;
   for (int i = 0; i < 4; ++i) t[368 + i] = (-sine) * t[192 + i];
+  for (int i = 0; i < 4; ++i) packed[64 + i] = t[368 + i];
   }
   {
   const double sine = std::sin(v[11]), cosine = std::cos(v[11]);
   v[24] = cosine;
   for (int i = 0; i < 4; ++i) t[384 + i] = (-sine) * t[176 + i];
+  for (int i = 0; i < 4; ++i) packed[68 + i] = t[384 + i];
   }
   {
   const double sine = std::sin(v[10]), cosine = std::cos(v[10]);
   v[25] = cosine;
   for (int i = 0; i < 4; ++i) t[400 + i] = (-sine) * t[160 + i];
+  for (int i = 0; i < 4; ++i) packed[72 + i] = t[400 + i];
   }
   v[26] = v[22] * v[8];
   for (int i = 4; i < 8; ++i) t[416 + i] = v[8] * t[352 + i] + v[22] * t[128 + i];
   v[27] = v[21] * v[9];
   for (int i = 0; i < 8; ++i) t[432 + i] = v[9] * t[336 + i] + v[21] * t[144 + i];
+  for (int i = 0; i < 8; ++i) packed[76 + i] = t[432 + i];
   v[28] = v[17] * v[27];
   for (int i = 0; i < 8; ++i) t[448 + i] = v[27] * t[272 + i] + v[17] * t[432 + i];
   v[29] = v[22] * v[27];
@@ -113,10 +133,12 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 8; ++i) t[496 + i] = v[9] * t[256 + i] + v[16] * t[144 + i];
   v[32] = v[9] * v[8];
   for (int i = 4; i < 8; ++i) t[512 + i] = v[8] * t[144 + i] + v[9] * t[128 + i];
+  for (int i = 4; i < 8; ++i) packed[80 + i] = t[512 + i];
   v[33] = v[21] * v[32];
   for (int i = 0; i < 8; ++i) t[528 + i] = v[32] * t[336 + i] + v[21] * t[512 + i];
   v[34] = v[16] * v[32];
   for (int i = 0; i < 8; ++i) t[544 + i] = v[32] * t[256 + i] + v[16] * t[512 + i];
+  for (int i = 0; i < 8; ++i) packed[88 + i] = t[544 + i];
   v[35] = v[17] * v[34];
   for (int i = 0; i < 8; ++i) t[560 + i] = v[34] * t[272 + i] + v[17] * t[544 + i];
   v[36] = v[22] * v[34];
@@ -132,33 +154,39 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   v[38] = tape_value(n, v);
   const TapePartials d = tape_partials(n, v, 38);
   for (int i = 0; i < 4; ++i) t[608 + i] = d.a * t[320 + i];
+  for (int i = 0; i < 4; ++i) packed[96 + i] = t[608 + i];
   }
   {
   static constexpr TapeNode n{TapeOp::kNeg, 18, -1, (0x0p+0)};
   v[39] = tape_value(n, v);
   const TapePartials d = tape_partials(n, v, 39);
   for (int i = 0; i < 4; ++i) t[624 + i] = d.a * t[288 + i];
+  for (int i = 0; i < 4; ++i) packed[100 + i] = t[624 + i];
   }
   {
   static constexpr TapeNode n{TapeOp::kNeg, 6, -1, (0x0p+0)};
   v[40] = tape_value(n, v);
   const TapePartials d = tape_partials(n, v, 40);
   for (int i = 4; i < 8; ++i) t[640 + i] = d.a * t[96 + i];
+  for (int i = 4; i < 8; ++i) packed[100 + i] = t[640 + i];
   }
   {
   static constexpr TapeNode n{TapeOp::kNeg, 4, -1, (0x0p+0)};
   v[41] = tape_value(n, v);
   const TapePartials d = tape_partials(n, v, 41);
   for (int i = 8; i < 12; ++i) t[656 + i] = d.a * t[64 + i];
+  for (int i = 8; i < 12; ++i) packed[100 + i] = t[656 + i];
   }
   v[42] = v[38] * (-0x1.6f60000000001p+14);
   for (int i = 0; i < 4; ++i) t[672 + i] = (-0x1.6f60000000001p+14) * t[608 + i];
   v[43] = v[38] * (0x1.6f60000000001p+14);
   for (int i = 0; i < 4; ++i) t[688 + i] = (0x1.6f60000000001p+14) * t[608 + i];
+  for (int i = 0; i < 4; ++i) packed[112 + i] = t[688 + i];
   v[44] = v[43] * (-0x1.c7ae147ae147bp+2);
   for (int i = 0; i < 4; ++i) t[704 + i] = (-0x1.c7ae147ae147bp+2) * t[688 + i];
   v[45] = v[25] * (-0x1.6f60000000001p+14);
   for (int i = 0; i < 4; ++i) t[720 + i] = (-0x1.6f60000000001p+14) * t[400 + i];
+  for (int i = 0; i < 4; ++i) packed[116 + i] = t[720 + i];
   v[46] = v[45] * (0x1.c7ae147ae147bp+2);
   for (int i = 0; i < 4; ++i) t[736 + i] = (0x1.c7ae147ae147bp+2) * t[720 + i];
   v[47] = v[25] * (0x1.6f60000000001p+14);
@@ -173,10 +201,13 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 4; ++i) t[816 + i] = (0x1p+1) * t[800 + i];
   v[52] = v[12] * (0x1p+1);
   for (int i = 0; i < 4; ++i) t[832 + i] = (0x1p+1) * t[192 + i];
+  for (int i = 0; i < 4; ++i) packed[120 + i] = t[832 + i];
   v[53] = v[11] * (0x1p+1);
   for (int i = 0; i < 4; ++i) t[848 + i] = (0x1p+1) * t[176 + i];
+  for (int i = 0; i < 4; ++i) packed[124 + i] = t[848 + i];
   v[54] = v[10] * (0x1p+1);
   for (int i = 0; i < 4; ++i) t[864 + i] = (0x1p+1) * t[160 + i];
+  for (int i = 0; i < 4; ++i) packed[128 + i] = t[864 + i];
   v[55] = v[19] * v[45];
   for (int i = 0; i < 4; ++i) t[880 + i] = v[45] * t[304 + i] + v[19] * t[720 + i];
   v[56] = v[24] * v[45];
@@ -195,6 +226,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 4; ++i) t[992 + i] = t[752 + i];
   v[63] = v[62] + (0x1.2c6p+14);
   for (int i = 0; i < 4; ++i) t[1008 + i] = t[992 + i];
+  for (int i = 0; i < 4; ++i) packed[132 + i] = t[1008 + i];
   v[64] = v[46] + (-0x1.a48ad0369d039p+17);
   for (int i = 0; i < 4; ++i) t[1024 + i] = t[736 + i];
   v[65] = v[19] * v[63];
@@ -209,20 +241,24 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 4; ++i) t[1104 + i] = t[928 + i] + t[1072 + i];
   v[70] = v[31] + v[7];
   for (int i = 0; i < 12; ++i) t[1120 + i] = t[496 + i] + t[112 + i];
+  for (int i = 0; i < 12; ++i) packed[136 + i] = t[1120 + i];
   v[71] = v[29] + v[30];
   for (int i = 0; i < 8; ++i) t[1136 + i] = t[464 + i] + t[480 + i];
+  for (int i = 0; i < 8; ++i) packed[148 + i] = t[1136 + i];
   v[72] = v[71] * (0x1.0eb851eb851ecp+2);
   for (int i = 0; i < 8; ++i) t[1152 + i] = (0x1.0eb851eb851ecp+2) * t[1136 + i];
   v[73] = v[71] * (-0x1.3333333333333p-2);
   for (int i = 0; i < 8; ++i) t[1168 + i] = (-0x1.3333333333333p-2) * t[1136 + i];
   v[74] = v[71] * (0x1.7a29655051eb7p+23);
   for (int i = 0; i < 8; ++i) t[1184 + i] = (0x1.7a29655051eb7p+23) * t[1136 + i];
+  for (int i = 0; i < 8; ++i) packed[156 + i] = t[1184 + i];
   v[75] = v[70] * (0x1.6b851eb851eb8p-1);
   for (int i = 0; i < 12; ++i) t[1200 + i] = (0x1.6b851eb851eb8p-1) * t[1120 + i];
   v[76] = v[70] * (-0x1.0eb851eb851ecp+2);
   for (int i = 0; i < 12; ++i) t[1216 + i] = (-0x1.0eb851eb851ecp+2) * t[1120 + i];
   v[77] = v[70] * (0x1.7feea77051eb7p+23);
   for (int i = 0; i < 12; ++i) t[1232 + i] = (0x1.7feea77051eb7p+23) * t[1120 + i];
+  for (int i = 0; i < 12; ++i) packed[164 + i] = t[1232 + i];
   v[78] = v[69] * (-0x1.3333333333333p-1);
   for (int i = 0; i < 4; ++i) t[1248 + i] = (-0x1.3333333333333p-1) * t[1104 + i];
   v[79] = v[69] * (-0x1.3333333333333p-1);
@@ -247,10 +283,13 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 12; ++i) t[1408 + i] = t[1328 + i] - t[1312 + i];
   v[89] = v[70] - v[6];
   for (int i = 0; i < 12; ++i) t[1424 + i] = t[1120 + i] - t[96 + i];
+  for (int i = 0; i < 12; ++i) packed[176 + i] = t[1424 + i];
   v[90] = v[68] - v[57];
   for (int i = 0; i < 4; ++i) t[1440 + i] = t[1088 + i] - t[912 + i];
+  for (int i = 0; i < 4; ++i) packed[188 + i] = t[1440 + i];
   v[91] = v[26] - v[28];
   for (int i = 0; i < 8; ++i) t[1456 + i] = t[416 + i] - t[448 + i];
+  for (int i = 0; i < 8; ++i) packed[192 + i] = t[1456 + i];
   v[92] = v[7] * v[91];
   for (int i = 0; i < 12; ++i) t[1472 + i] = v[91] * t[112 + i] + v[7] * t[1456 + i];
   v[93] = v[39] * v[91];
@@ -263,12 +302,14 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 12; ++i) t[1536 + i] = v[77] * t[1456 + i] + v[91] * t[1232 + i];
   v[97] = v[39] * v[90];
   for (int i = 0; i < 4; ++i) t[1552 + i] = v[90] * t[624 + i] + v[39] * t[1440 + i];
+  for (int i = 0; i < 4; ++i) packed[200 + i] = t[1552 + i];
   v[98] = v[97] * v[97];
   for (int i = 0; i < 4; ++i) t[1568 + i] = v[97] * t[1552 + i] + v[97] * t[1552 + i];
   v[99] = v[97] * v[6];
   for (int i = 0; i < 8; ++i) t[1584 + i] = v[6] * t[1552 + i] + v[97] * t[96 + i];
   v[100] = v[23] * v[90];
   for (int i = 0; i < 4; ++i) t[1600 + i] = v[90] * t[368 + i] + v[23] * t[1440 + i];
+  for (int i = 0; i < 4; ++i) packed[204 + i] = t[1600 + i];
   v[101] = v[100] * v[100];
   for (int i = 0; i < 4; ++i) t[1616 + i] = v[100] * t[1600 + i] + v[100] * t[1600 + i];
   v[102] = v[100] * v[6];
@@ -305,10 +346,12 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 8; ++i) t[1872 + i] = (0x1.3333333333333p-2) * t[1456 + i];
   v[118] = v[91] * (0x1.c307dep+19);
   for (int i = 0; i < 8; ++i) t[1888 + i] = (0x1.c307dep+19) * t[1456 + i];
+  for (int i = 0; i < 8; ++i) packed[208 + i] = t[1888 + i];
   v[119] = v[90] * (-0x1.3333333333333p-1);
   for (int i = 0; i < 4; ++i) t[1904 + i] = (-0x1.3333333333333p-1) * t[1440 + i];
   v[120] = v[89] * (0x1.83126e978d4fep-2);
   for (int i = 0; i < 12; ++i) t[1920 + i] = (0x1.83126e978d4fep-2) * t[1424 + i];
+  for (int i = 0; i < 12; ++i) packed[216 + i] = t[1920 + i];
   {
   static constexpr TapeNode n{TapeOp::kNeg, 103, -1, (0x0p+0)};
   v[121] = tape_value(n, v);
@@ -326,12 +369,14 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   v[123] = tape_value(n, v);
   const TapePartials d = tape_partials(n, v, 123);
   for (int i = 0; i < 4; ++i) t[1968 + i] = d.a * t[688 + i];
+  for (int i = 0; i < 4; ++i) packed[228 + i] = t[1968 + i];
   }
   {
   static constexpr TapeNode n{TapeOp::kNeg, 42, -1, (0x0p+0)};
   v[124] = tape_value(n, v);
   const TapePartials d = tape_partials(n, v, 124);
   for (int i = 0; i < 4; ++i) t[1984 + i] = d.a * t[672 + i];
+  for (int i = 0; i < 4; ++i) packed[232 + i] = t[1984 + i];
   }
   v[125] = v[19] * v[124];
   for (int i = 0; i < 4; ++i) t[2000 + i] = v[124] * t[304 + i] + v[19] * t[1984 + i];
@@ -351,16 +396,20 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 8; ++i) t[2112 + i] = t[2064 + i] - t[1520 + i];
   v[133] = v[128] - v[65];
   for (int i = 0; i < 4; ++i) t[2128 + i] = t[2048 + i] - t[1040 + i];
+  for (int i = 0; i < 4; ++i) packed[236 + i] = t[2128 + i];
   v[134] = v[126] - v[55];
   for (int i = 0; i < 4; ++i) t[2144 + i] = t[2016 + i] - t[880 + i];
+  for (int i = 0; i < 4; ++i) packed[240 + i] = t[2144 + i];
   v[135] = v[94] - v[85];
   for (int i = 0; i < 8; ++i) t[2160 + i] = t[1504 + i] - t[1360 + i];
+  for (int i = 0; i < 8; ++i) packed[244 + i] = t[2160 + i];
   v[136] = v[92] - v[36];
   for (int i = 0; i < 12; ++i) t[2176 + i] = t[1472 + i] - t[576 + i];
   v[137] = v[135] * (0x1.3333333333333p-1);
   for (int i = 0; i < 8; ++i) t[2192 + i] = (0x1.3333333333333p-1) * t[2160 + i];
   v[138] = v[135] * (0x1.83126e978d4fdp-1);
   for (int i = 0; i < 8; ++i) t[2208 + i] = (0x1.83126e978d4fdp-1) * t[2160 + i];
+  for (int i = 0; i < 8; ++i) packed[252 + i] = t[2208 + i];
   v[139] = v[135] * (0x1.3333333333333p-2);
   for (int i = 0; i < 8; ++i) t[2224 + i] = (0x1.3333333333333p-2) * t[2160 + i];
   v[140] = v[134] * (-0x1.3333333333333p-1);
@@ -391,6 +440,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 4; ++i) t[2432 + i] = v[134] * t[624 + i] + v[39] * t[2144 + i];
   v[153] = v[23] * v[134];
   for (int i = 0; i < 4; ++i) t[2448 + i] = v[134] * t[368 + i] + v[23] * t[2144 + i];
+  for (int i = 0; i < 4; ++i) packed[260 + i] = t[2448 + i];
   v[154] = v[153] * v[153];
   for (int i = 0; i < 4; ++i) t[2464 + i] = v[153] * t[2448 + i] + v[153] * t[2448 + i];
   v[155] = v[153] * v[97];
@@ -401,6 +451,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 4; ++i) t[2512 + i] = v[133] * t[624 + i] + v[39] * t[2128 + i];
   v[158] = v[23] * v[133];
   for (int i = 0; i < 4; ++i) t[2528 + i] = v[133] * t[368 + i] + v[23] * t[2128 + i];
+  for (int i = 0; i < 4; ++i) packed[264 + i] = t[2528 + i];
   v[159] = v[153] * v[158];
   for (int i = 0; i < 4; ++i) t[2544 + i] = v[158] * t[2448 + i] + v[153] * t[2528 + i];
   v[160] = v[158] * v[158];
@@ -435,22 +486,29 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 8; ++i) t[2784 + i] = (-0x1.3333333333333p-2) * t[2416 + i];
   v[175] = v[149] + v[105];
   for (int i = 0; i < 12; ++i) t[2800 + i] = t[2384 + i] + t[1680 + i];
+  for (int i = 0; i < 12; ++i) packed[268 + i] = t[2800 + i];
   v[176] = v[146] + v[111];
   for (int i = 0; i < 4; ++i) t[2816 + i] = t[2336 + i] + t[1776 + i];
   v[177] = v[59] + v[141];
   for (int i = 0; i < 4; ++i) t[2832 + i] = t[944 + i] + t[2256 + i];
+  for (int i = 0; i < 4; ++i) packed[280 + i] = t[2832 + i];
   v[178] = v[64] + v[140];
   for (int i = 0; i < 4; ++i) t[2848 + i] = t[1024 + i] + t[2240 + i];
+  for (int i = 0; i < 4; ++i) packed[284 + i] = t[2848 + i];
   v[179] = v[66] + v[127];
   for (int i = 0; i < 4; ++i) t[2864 + i] = t[1056 + i] + t[2032 + i];
+  for (int i = 0; i < 4; ++i) packed[288 + i] = t[2864 + i];
   v[180] = v[56] + v[125];
   for (int i = 0; i < 4; ++i) t[2880 + i] = t[896 + i] + t[2000 + i];
+  for (int i = 0; i < 4; ++i) packed[292 + i] = t[2880 + i];
   v[181] = v[101] + v[98];
   for (int i = 0; i < 4; ++i) t[2896 + i] = t[1616 + i] + t[1568 + i];
   v[182] = v[86] + v[93];
   for (int i = 0; i < 8; ++i) t[2912 + i] = t[1376 + i] + t[1488 + i];
+  for (int i = 0; i < 8; ++i) packed[296 + i] = t[2912 + i];
   v[183] = v[182] + v[5];
   for (int i = 0; i < 12; ++i) t[2928 + i] = t[2912 + i] + t[80 + i];
+  for (int i = 0; i < 12; ++i) packed[304 + i] = t[2928 + i];
   v[184] = v[61] + v[81];
   for (int i = 0; i < 4; ++i) t[2944 + i] = t[976 + i] + t[1296 + i];
   v[185] = v[182] * v[138];
@@ -487,12 +545,14 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 12; ++i) t[3200 + i] = (0x1.c7ae147ae147bp+2) * t[2928 + i];
   v[201] = v[183] * (0x1.a7740da740da7p+9);
   for (int i = 0; i < 12; ++i) t[3216 + i] = (0x1.a7740da740da7p+9) * t[2928 + i];
+  for (int i = 0; i < 12; ++i) packed[316 + i] = t[3216 + i];
   v[202] = v[183] * (0x1.c7ae147ae147bp+1);
   for (int i = 0; i < 12; ++i) t[3232 + i] = (0x1.c7ae147ae147bp+1) * t[2928 + i];
   v[203] = v[182] * (-0x1.3333333333333p-1);
   for (int i = 0; i < 8; ++i) t[3248 + i] = (-0x1.3333333333333p-1) * t[2912 + i];
   v[204] = v[182] * (0x1.83126e978d4fdp-1);
   for (int i = 0; i < 8; ++i) t[3264 + i] = (0x1.83126e978d4fdp-1) * t[2912 + i];
+  for (int i = 0; i < 8; ++i) packed[328 + i] = t[3264 + i];
   v[205] = v[182] * (-0x1.3333333333333p-2);
   for (int i = 0; i < 8; ++i) t[3280 + i] = (-0x1.3333333333333p-2) * t[2912 + i];
   v[206] = v[181] * (-0x1.38e12f95585d1p-17);
@@ -507,23 +567,27 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 4; ++i) t[3360 + i] = (0x1.0eb851eb851ecp+2) * t[2864 + i];
   v[211] = v[175] * (0x1p+2);
   for (int i = 0; i < 12; ++i) t[3376 + i] = (0x1p+2) * t[2800 + i];
+  for (int i = 0; i < 12; ++i) packed[336 + i] = t[3376 + i];
   {
   static constexpr TapeNode n{TapeOp::kNeg, 187, -1, (0x0p+0)};
   v[212] = tape_value(n, v);
   const TapePartials d = tape_partials(n, v, 212);
   for (int i = 0; i < 8; ++i) t[3392 + i] = d.a * t[2992 + i];
+  for (int i = 0; i < 8; ++i) packed[348 + i] = t[3392 + i];
   }
   {
   static constexpr TapeNode n{TapeOp::kNeg, 157, -1, (0x0p+0)};
   v[213] = tape_value(n, v);
   const TapePartials d = tape_partials(n, v, 213);
   for (int i = 0; i < 4; ++i) t[3408 + i] = d.a * t[2512 + i];
+  for (int i = 0; i < 4; ++i) packed[356 + i] = t[3408 + i];
   }
   {
   static constexpr TapeNode n{TapeOp::kNeg, 152, -1, (0x0p+0)};
   v[214] = tape_value(n, v);
   const TapePartials d = tape_partials(n, v, 214);
   for (int i = 0; i < 4; ++i) t[3424 + i] = d.a * t[2432 + i];
+  for (int i = 0; i < 4; ++i) packed[360 + i] = t[3424 + i];
   }
   {
   static constexpr TapeNode n{TapeOp::kNeg, 136, -1, (0x0p+0)};
@@ -629,10 +693,12 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 8; ++i) t[4208 + i] = t[2960 + i] - t[3616 + i];
   v[264] = v[183] - v[4];
   for (int i = 0; i < 12; ++i) t[4224 + i] = t[2928 + i] - t[64 + i];
+  for (int i = 0; i < 12; ++i) packed[364 + i] = t[4224 + i];
   v[265] = v[150] - v[147];
   for (int i = 0; i < 12; ++i) t[4240 + i] = t[2400 + i] - t[2352 + i];
   v[266] = v[106] - v[148];
   for (int i = 0; i < 12; ++i) t[4256 + i] = t[1696 + i] - t[2368 + i];
+  for (int i = 0; i < 12; ++i) packed[376 + i] = t[4256 + i];
   v[267] = v[38] * v[266];
   for (int i = 0; i < 12; ++i) t[4272 + i] = v[266] * t[608 + i] + v[38] * t[4256 + i];
   v[268] = v[25] * v[266];
@@ -647,16 +713,20 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 12; ++i) t[4352 + i] = (-0x1.c7ae147ae147bp+2) * t[4256 + i];
   v[273] = v[266] * (0x1.a7740da740da7p+9);
   for (int i = 0; i < 12; ++i) t[4368 + i] = (0x1.a7740da740da7p+9) * t[4256 + i];
+  for (int i = 0; i < 12; ++i) packed[388 + i] = t[4368 + i];
   v[274] = v[266] * (-0x1.c7ae147ae147bp+1);
   for (int i = 0; i < 12; ++i) t[4384 + i] = (-0x1.c7ae147ae147bp+1) * t[4256 + i];
   v[275] = v[264] * (0x1.4a5d2de3ef5p+13);
   for (int i = 0; i < 12; ++i) t[4400 + i] = (0x1.4a5d2de3ef5p+13) * t[4224 + i];
+  for (int i = 0; i < 12; ++i) packed[400 + i] = t[4400 + i];
   v[276] = v[264] * (0x1.16a9264e209ddp+3);
   for (int i = 0; i < 12; ++i) t[4416 + i] = (0x1.16a9264e209ddp+3) * t[4224 + i];
   v[277] = v[224] + v[271];
   for (int i = 0; i < 12; ++i) t[4432 + i] = t[3584 + i] + t[4336 + i];
+  for (int i = 0; i < 12; ++i) packed[412 + i] = t[4432 + i];
   v[278] = v[198] + v[267];
   for (int i = 0; i < 12; ++i) t[4448 + i] = t[3168 + i] + t[4272 + i];
+  for (int i = 0; i < 12; ++i) packed[424 + i] = t[4448 + i];
   v[279] = v[265] + v[173];
   for (int i = 0; i < 12; ++i) t[4464 + i] = t[4240 + i] + t[2768 + i];
   v[280] = v[262] + v[251];
@@ -677,14 +747,17 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 4; ++i) t[4592 + i] = t[3856 + i];
   v[288] = v[121] + (0x1.030d6872b020cp+11);
   for (int i = 0; i < 4; ++i) t[4608 + i] = t[1936 + i];
+  for (int i = 0; i < 4; ++i) packed[436 + i] = t[4608 + i];
   v[289] = v[104] + (0x1.81d79374bc6a9p+13);
   for (int i = 0; i < 4; ++i) t[4624 + i] = t[1664 + i];
+  for (int i = 0; i < 4; ++i) packed[440 + i] = t[4624 + i];
   v[290] = v[69] + (0x1.6ae147ae147adp+2);
   for (int i = 0; i < 4; ++i) t[4640 + i] = t[1104 + i];
   v[291] = v[290] + (0x1.b3p+10);
   for (int i = 0; i < 4; ++i) t[4656 + i] = t[4640 + i];
   v[292] = v[291] + (0x1.b5d5c28f5c28fp+9);
   for (int i = 0; i < 4; ++i) t[4672 + i] = t[4656 + i];
+  for (int i = 0; i < 4; ++i) packed[444 + i] = t[4672 + i];
   v[293] = v[292] * v[214];
   for (int i = 0; i < 4; ++i) t[4688 + i] = v[214] * t[4672 + i] + v[292] * t[3424 + i];
   v[294] = v[292] * v[153];
@@ -773,8 +846,10 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 12; ++i) t[5360 + i] = t[4304 + i] - t[4560 + i];
   v[336] = v[268] - v[197];
   for (int i = 0; i < 12; ++i) t[5376 + i] = t[4288 + i] - t[3152 + i];
+  for (int i = 0; i < 12; ++i) packed[448 + i] = t[5376 + i];
   v[337] = v[336] * (0x1.4a5d2de3ef5p+13);
   for (int i = 0; i < 12; ++i) t[5392 + i] = (0x1.4a5d2de3ef5p+13) * t[5376 + i];
+  for (int i = 0; i < 12; ++i) packed[460 + i] = t[5392 + i];
   v[338] = v[336] * (-0x1.16a9264e209ddp+3);
   for (int i = 0; i < 12; ++i) t[5408 + i] = (-0x1.16a9264e209ddp+3) * t[5376 + i];
   v[339] = v[333] * (-0x1.38e12f95585d1p-17);
@@ -811,6 +886,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 4; ++i) t[5664 + i] = (0x1.3333333333333p-2) * t[4656 + i];
   v[355] = v[278] * (0x1.f48p+11);
   for (int i = 0; i < 12; ++i) t[5680 + i] = (0x1.f48p+11) * t[4448 + i];
+  for (int i = 0; i < 12; ++i) packed[472 + i] = t[5680 + i];
   v[356] = v[277] * (0x1p+2);
   for (int i = 0; i < 12; ++i) t[5696 + i] = (0x1p+2) * t[4432 + i];
   v[357] = v[335] + v[356];
@@ -827,8 +903,10 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 4; ++i) t[5792 + i] = t[4128 + i] + t[5456 + i];
   v[363] = v[238] + v[340];
   for (int i = 0; i < 4; ++i) t[5808 + i] = t[3808 + i] + t[5440 + i];
+  for (int i = 0; i < 4; ++i) packed[484 + i] = t[5808 + i];
   v[364] = v[240] + v[339];
   for (int i = 0; i < 4; ++i) t[5824 + i] = t[3840 + i] + t[5424 + i];
+  for (int i = 0; i < 4; ++i) packed[488 + i] = t[5824 + i];
   v[365] = v[334] + v[170];
   for (int i = 0; i < 12; ++i) t[5840 + i] = t[5344 + i] + t[2720 + i];
   v[366] = v[331] + v[102];
@@ -883,10 +961,13 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 4; ++i) t[6240 + i] = (0x1.38e12f95585d1p-17) * t[6160 + i];
   v[391] = v[373] * (-0x1.38e12f95585d1p-17);
   for (int i = 0; i < 12; ++i) t[6256 + i] = (-0x1.38e12f95585d1p-17) * t[5968 + i];
+  for (int i = 0; i < 12; ++i) packed[492 + i] = t[6256 + i];
   v[392] = v[370] * (-0x1.38e12f95585d1p-17);
   for (int i = 0; i < 12; ++i) t[6272 + i] = (-0x1.38e12f95585d1p-17) * t[5920 + i];
+  for (int i = 0; i < 12; ++i) packed[504 + i] = t[6272 + i];
   v[393] = v[368] * (-0x1.38e12f95585d1p-17);
   for (int i = 0; i < 12; ++i) t[6288 + i] = (-0x1.38e12f95585d1p-17) * t[5888 + i];
+  for (int i = 0; i < 12; ++i) packed[516 + i] = t[6288 + i];
   v[394] = v[358] * (0x1p+1);
   for (int i = 0; i < 4; ++i) t[6304 + i] = (0x1p+1) * t[5728 + i];
   v[395] = v[91] * v[393];
@@ -905,14 +986,17 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 12; ++i) t[6416 + i] = t[6288 + i] + t[1216 + i];
   v[402] = v[401] + v[117];
   for (int i = 0; i < 12; ++i) t[6432 + i] = t[6416 + i] + t[1872 + i];
+  for (int i = 0; i < 12; ++i) packed[528 + i] = t[6432 + i];
   v[403] = v[392] + v[116];
   for (int i = 0; i < 12; ++i) t[6448 + i] = t[6272 + i] + t[1856 + i];
   v[404] = v[403] + v[72];
   for (int i = 0; i < 12; ++i) t[6464 + i] = t[6448 + i] + t[1152 + i];
+  for (int i = 0; i < 12; ++i) packed[540 + i] = t[6464 + i];
   v[405] = v[391] + v[73];
   for (int i = 0; i < 12; ++i) t[6480 + i] = t[6256 + i] + t[1168 + i];
   v[406] = v[405] + v[75];
   for (int i = 0; i < 12; ++i) t[6496 + i] = t[6480 + i] + t[1200 + i];
+  for (int i = 0; i < 12; ++i) packed[552 + i] = t[6496 + i];
   v[407] = v[383] + v[167];
   for (int i = 0; i < 12; ++i) t[6512 + i] = t[6128 + i] + t[2672 + i];
   v[408] = v[39] * v[406];
@@ -933,6 +1017,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 12; ++i) t[6640 + i] = v[402] * t[368 + i] + v[23] * t[6432 + i];
   v[416] = v[409] - v[414];
   for (int i = 0; i < 12; ++i) t[6656 + i] = t[6544 + i] - t[6624 + i];
+  for (int i = 0; i < 12; ++i) packed[564 + i] = t[6656 + i];
   v[417] = v[398] - v[400];
   for (int i = 0; i < 12; ++i) t[6672 + i] = t[6368 + i] - t[6400 + i];
   v[418] = v[399] - v[395];
@@ -941,20 +1026,26 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 12; ++i) t[6704 + i] = t[6336 + i] - t[6352 + i];
   v[420] = v[416] + v[203];
   for (int i = 0; i < 12; ++i) t[6720 + i] = t[6656 + i] + t[3248 + i];
+  for (int i = 0; i < 12; ++i) packed[576 + i] = t[6720 + i];
   v[421] = v[416] + v[205];
   for (int i = 0; i < 12; ++i) t[6736 + i] = t[6656 + i] + t[3280 + i];
+  for (int i = 0; i < 12; ++i) packed[588 + i] = t[6736 + i];
   v[422] = v[415] + v[408];
   for (int i = 0; i < 12; ++i) t[6752 + i] = t[6640 + i] + t[6528 + i];
+  for (int i = 0; i < 12; ++i) packed[600 + i] = t[6752 + i];
   v[423] = v[422] + v[137];
   for (int i = 0; i < 12; ++i) t[6768 + i] = t[6752 + i] + t[2192 + i];
   v[424] = v[423] + v[272];
   for (int i = 0; i < 12; ++i) t[6784 + i] = t[6768 + i] + t[4352 + i];
   v[425] = v[424] + v[338];
   for (int i = 0; i < 12; ++i) t[6800 + i] = t[6784 + i] + t[5408 + i];
+  for (int i = 0; i < 12; ++i) packed[612 + i] = t[6800 + i];
   v[426] = v[423] + v[274];
   for (int i = 0; i < 12; ++i) t[6816 + i] = t[6768 + i] + t[4384 + i];
+  for (int i = 0; i < 12; ++i) packed[624 + i] = t[6816 + i];
   v[427] = v[422] + v[139];
   for (int i = 0; i < 12; ++i) t[6832 + i] = t[6752 + i] + t[2224 + i];
+  for (int i = 0; i < 12; ++i) packed[636 + i] = t[6832 + i];
   v[428] = v[135] * v[427];
   for (int i = 0; i < 12; ++i) t[6848 + i] = v[427] * t[2160 + i] + v[135] * t[6832 + i];
   v[429] = v[89] * v[427];
@@ -981,6 +1072,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 12; ++i) t[7024 + i] = v[40] * t[6656 + i] + v[416] * t[640 + i];
   v[440] = v[411] - v[437];
   for (int i = 0; i < 12; ++i) t[7040 + i] = t[6576 + i] - t[6992 + i];
+  for (int i = 0; i < 12; ++i) packed[648 + i] = t[7040 + i];
   v[441] = v[413] - v[436];
   for (int i = 0; i < 12; ++i) t[7056 + i] = t[6608 + i] - t[6976 + i];
   v[442] = v[435] - v[428];
@@ -993,12 +1085,15 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 12; ++i) t[7120 + i] = t[7104 + i] + t[4032 + i];
   v[446] = v[440] + v[200];
   for (int i = 0; i < 12; ++i) t[7136 + i] = t[7040 + i] + t[3200 + i];
+  for (int i = 0; i < 12; ++i) packed[660 + i] = t[7136 + i];
   v[447] = v[440] + v[202];
   for (int i = 0; i < 12; ++i) t[7152 + i] = t[7040 + i] + t[3232 + i];
+  for (int i = 0; i < 12; ++i) packed[672 + i] = t[7152 + i];
   v[448] = v[439] + v[250];
   for (int i = 0; i < 12; ++i) t[7168 + i] = t[7024 + i] + t[4000 + i];
   v[449] = v[438] + v[410];
   for (int i = 0; i < 12; ++i) t[7184 + i] = t[7008 + i] + t[6560 + i];
+  for (int i = 0; i < 12; ++i) packed[684 + i] = t[7184 + i];
   v[450] = v[38] * v[449];
   for (int i = 0; i < 12; ++i) t[7200 + i] = v[449] * t[608 + i] + v[38] * t[7184 + i];
   v[451] = v[25] * v[449];
@@ -1033,6 +1128,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 12; ++i) t[7440 + i] = (0x1.9785p+16) * t[6672 + i];
   v[466] = v[458] - v[450];
   for (int i = 0; i < 12; ++i) t[7456 + i] = t[7328 + i] - t[7200 + i];
+  for (int i = 0; i < 12; ++i) packed[696 + i] = t[7456 + i];
   v[467] = v[456] - v[453];
   for (int i = 0; i < 12; ++i) t[7472 + i] = t[7296 + i] - t[7248 + i];
   v[468] = v[431] - v[455];
@@ -1043,10 +1139,12 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 12; ++i) t[7520 + i] = t[7472 + i] + t[7168 + i];
   v[471] = v[466] + v[276];
   for (int i = 0; i < 12; ++i) t[7536 + i] = t[7456 + i] + t[4416 + i];
+  for (int i = 0; i < 12; ++i) packed[708 + i] = t[7536 + i];
   v[472] = v[280] + v[461];
   for (int i = 0; i < 12; ++i) t[7552 + i] = t[4480 + i] + t[7376 + i];
   v[473] = v[451] + v[457];
   for (int i = 0; i < 12; ++i) t[7568 + i] = t[7216 + i] + t[7312 + i];
+  for (int i = 0; i < 12; ++i) packed[720 + i] = t[7568 + i];
   v[474] = v[264] * v[473];
   for (int i = 0; i < 12; ++i) t[7584 + i] = v[473] * t[4224 + i] + v[264] * t[7568 + i];
   v[475] = v[336] * v[473];
@@ -1092,6 +1190,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   const double sine = std::sin(v[53]), cosine = std::cos(v[53]);
   v[487] = sine;
   for (int i = 0; i < 4; ++i) t[7792 + i] = cosine * t[848 + i];
+  for (int i = 0; i < 4; ++i) packed[732 + i] = t[7792 + i];
   }
   {
   const double sine = std::sin(v[52]), cosine = std::cos(v[52]);
@@ -1107,14 +1206,17 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   const double sine = std::sin(v[53]), cosine = std::cos(v[53]);
   v[490] = cosine;
   for (int i = 0; i < 4; ++i) t[7840 + i] = (-sine) * t[848 + i];
+  for (int i = 0; i < 4; ++i) packed[736 + i] = t[7840 + i];
   }
   {
   const double sine = std::sin(v[52]), cosine = std::cos(v[52]);
   v[491] = cosine;
   for (int i = 0; i < 4; ++i) t[7856 + i] = (-sine) * t[832 + i];
+  for (int i = 0; i < 4; ++i) packed[740 + i] = t[7856 + i];
   }
   v[492] = v[483] + v[172];
   for (int i = 0; i < 12; ++i) t[7872 + i] = t[7728 + i] + t[2752 + i];
+  for (int i = 0; i < 12; ++i) packed[744 + i] = t[7872 + i];
   v[493] = v[443] + v[483];
   for (int i = 0; i < 12; ++i) t[7888 + i] = t[7088 + i] + t[7728 + i];
   v[494] = v[493] + v[174];
@@ -1132,6 +1234,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   v[499] = tape_value(n, v);
   const TapePartials d = tape_partials(n, v, 499);
   for (int i = 0; i < 4; ++i) t[7984 + i] = d.a * t[7808 + i];
+  for (int i = 0; i < 4; ++i) packed[756 + i] = t[7984 + i];
   }
   {
   static constexpr TapeNode n{TapeOp::kNeg, 486, -1, (0x0p+0)};
@@ -1145,6 +1248,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 12; ++i) t[8032 + i] = v[492] * t[384 + i] + v[24] * t[7872 + i];
   v[503] = v[502] + v[459];
   for (int i = 0; i < 12; ++i) t[8048 + i] = t[8032 + i] + t[7344 + i];
+  for (int i = 0; i < 12; ++i) packed[760 + i] = t[8048 + i];
   v[504] = v[468] + v[503];
   for (int i = 0; i < 12; ++i) t[8064 + i] = t[7488 + i] + t[8048 + i];
   v[505] = v[279] + v[496];
@@ -1159,12 +1263,14 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 4; ++i) t[8144 + i] = (-0x1.9cb8d0369d039p+16) * t[8000 + i];
   v[510] = v[509] + v[44];
   for (int i = 0; i < 4; ++i) t[8160 + i] = t[8144 + i] + t[704 + i];
+  for (int i = 0; i < 4; ++i) packed[772 + i] = t[8160 + i];
   v[511] = v[490] * v[510];
   for (int i = 0; i < 4; ++i) t[8176 + i] = v[510] * t[7840 + i] + v[490] * t[8160 + i];
   v[512] = v[487] * v[510];
   for (int i = 0; i < 4; ++i) t[8192 + i] = v[510] * t[7792 + i] + v[487] * t[8160 + i];
   v[513] = v[485] - v[199];
   for (int i = 0; i < 12; ++i) t[8208 + i] = t[7760 + i] - t[3184 + i];
+  for (int i = 0; i < 12; ++i) packed[776 + i] = t[8208 + i];
   v[514] = v[513] * (-0x1.c7ae147ae147bp+2);
   for (int i = 0; i < 12; ++i) t[8224 + i] = (-0x1.c7ae147ae147bp+2) * t[8208 + i];
   v[515] = v[513] * (0x1.a7740da740da7p+9);
@@ -1197,6 +1303,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 12; ++i) t[8448 + i] = t[8288 + i] + t[8432 + i];
   v[529] = v[382] + v[525];
   for (int i = 0; i < 12; ++i) t[8464 + i] = t[6112 + i] + t[8400 + i];
+  for (int i = 0; i < 12; ++i) packed[788 + i] = t[8464 + i];
   v[530] = v[38] * v[529];
   for (int i = 0; i < 12; ++i) t[8480 + i] = v[529] * t[608 + i] + v[38] * t[8464 + i];
   v[531] = v[25] * v[529];
@@ -1223,6 +1330,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 12; ++i) t[8624 + i] = t[8608 + i] - t[7264 + i];
   v[540] = v[539] + v[169];
   for (int i = 0; i < 12; ++i) t[8640 + i] = t[8624 + i] + t[2704 + i];
+  for (int i = 0; i < 12; ++i) packed[800 + i] = t[8640 + i];
   v[541] = v[469] + v[539];
   for (int i = 0; i < 12; ++i) t[8656 + i] = t[7504 + i] + t[8624 + i];
   v[542] = v[541] + v[171];
@@ -1243,10 +1351,12 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 12; ++i) t[8784 + i] = (-0x1.16a9264e209ddp+3) * t[8752 + i];
   v[550] = v[537] + v[549];
   for (int i = 0; i < 12; ++i) t[8800 + i] = t[8592 + i] + t[8784 + i];
+  for (int i = 0; i < 12; ++i) packed[812 + i] = t[8800 + i];
   v[551] = v[526] + v[547];
   for (int i = 0; i < 12; ++i) t[8816 + i] = t[8416 + i] + t[8752 + i];
   v[552] = v[460] + v[551];
   for (int i = 0; i < 12; ++i) t[8832 + i] = t[7360 + i] + t[8816 + i];
+  for (int i = 0; i < 12; ++i) packed[824 + i] = t[8832 + i];
   v[553] = v[365] + v[546];
   for (int i = 0; i < 12; ++i) t[8848 + i] = t[5840 + i] + t[8736 + i];
   v[554] = v[507] + v[543];
@@ -1275,12 +1385,14 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 12; ++i) t[9040 + i] = t[9024 + i] + t[2688 + i];
   v[566] = v[357] + v[561];
   for (int i = 0; i < 12; ++i) t[9056 + i] = t[5712 + i] + t[8976 + i];
+  for (int i = 0; i < 12; ++i) packed[836 + i] = t[9056 + i];
   v[567] = v[560] + v[530];
   for (int i = 0; i < 12; ++i) t[9072 + i] = t[8960 + i] + t[8480 + i];
   v[568] = v[528] + v[567];
   for (int i = 0; i < 12; ++i) t[9088 + i] = t[8448 + i] + t[9072 + i];
   v[569] = v[568] + v[548];
   for (int i = 0; i < 12; ++i) t[9104 + i] = t[9088 + i] + t[8768 + i];
+  for (int i = 0; i < 12; ++i) packed[848 + i] = t[9104 + i];
   v[570] = v[19] * v[569];
   for (int i = 0; i < 12; ++i) t[9120 + i] = v[569] * t[304 + i] + v[19] * t[9104 + i];
   v[571] = v[24] * v[569];
@@ -1291,10 +1403,12 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 12; ++i) t[9168 + i] = v[566] * t[384 + i] + v[24] * t[9056 + i];
   v[574] = v[565] * (0x1.518p+11);
   for (int i = 0; i < 12; ++i) t[9184 + i] = (0x1.518p+11) * t[9040 + i];
+  for (int i = 0; i < 12; ++i) packed[860 + i] = t[9184 + i];
   v[575] = v[574] * (0x1.16a9264e209ddp+3);
   for (int i = 0; i < 12; ++i) t[9200 + i] = (0x1.16a9264e209ddp+3) * t[9184 + i];
   v[576] = v[556] * (0x1.518p+11);
   for (int i = 0; i < 12; ++i) t[9216 + i] = (0x1.518p+11) * t[8896 + i];
+  for (int i = 0; i < 12; ++i) packed[872 + i] = t[9216 + i];
   v[577] = v[551] * (0x1.3333333333333p-1);
   for (int i = 0; i < 12; ++i) t[9232 + i] = (0x1.3333333333333p-1) * t[8816 + i];
   v[578] = v[38] * v[576];
@@ -1309,6 +1423,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 12; ++i) t[9312 + i] = t[9296 + i] + t[9248 + i];
   v[583] = v[545] + v[582];
   for (int i = 0; i < 12; ++i) t[9328 + i] = t[8720 + i] + t[9312 + i];
+  for (int i = 0; i < 12; ++i) packed[884 + i] = t[9328 + i];
   v[584] = v[407] + v[575];
   for (int i = 0; i < 12; ++i) t[9344 + i] = t[6512 + i] + t[9200 + i];
   v[585] = v[553] + v[584];
@@ -1327,8 +1442,10 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 12; ++i) t[9456 + i] = t[7552 + i] + t[9440 + i];
   v[592] = v[591] + v[577];
   for (int i = 0; i < 12; ++i) t[9472 + i] = t[9456 + i] + t[9232 + i];
+  for (int i = 0; i < 12; ++i) packed[896 + i] = t[9472 + i];
   v[593] = v[508] + v[589];
   for (int i = 0; i < 12; ++i) t[9488 + i] = t[8128 + i] + t[9424 + i];
+  for (int i = 0; i < 12; ++i) packed[908 + i] = t[9488 + i];
   v[594] = v[19] * v[593];
   for (int i = 0; i < 12; ++i) t[9504 + i] = v[593] * t[304 + i] + v[19] * t[9488 + i];
   v[595] = v[24] * v[593];
@@ -1359,6 +1476,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 12; ++i) t[9648 + i] = t[7392 + i] + t[9632 + i];
   v[604] = v[464] + v[603];
   for (int i = 0; i < 12; ++i) t[9664 + i] = t[7424 + i] + t[9648 + i];
+  for (int i = 0; i < 12; ++i) packed[920 + i] = t[9664 + i];
   v[605] = v[180] * v[604];
   for (int i = 0; i < 12; ++i) t[9680 + i] = v[604] * t[2880 + i] + v[180] * t[9664 + i];
   v[606] = v[179] * v[604];
@@ -1381,6 +1499,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 12; ++i) t[9824 + i] = t[9520 + i] - t[9568 + i];
   v[615] = v[495] + v[614];
   for (int i = 0; i < 12; ++i) t[9840 + i] = t[7920 + i] + t[9824 + i];
+  for (int i = 0; i < 12; ++i) packed[932 + i] = t[9840 + i];
   v[616] = v[39] * v[615];
   for (int i = 0; i < 12; ++i) t[9856 + i] = v[615] * t[624 + i] + v[39] * t[9840 + i];
   v[617] = v[23] * v[615];
@@ -1389,6 +1508,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 12; ++i) t[9888 + i] = t[9872 + i] + t[8912 + i];
   v[619] = v[463] + v[618];
   for (int i = 0; i < 12; ++i) t[9904 + i] = t[7408 + i] + t[9888 + i];
+  for (int i = 0; i < 12; ++i) packed[944 + i] = t[9904 + i];
   v[620] = v[153] * v[619];
   for (int i = 0; i < 12; ++i) t[9920 + i] = v[619] * t[2448 + i] + v[153] * t[9904 + i];
   v[621] = v[158] * v[619];
@@ -1407,6 +1527,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 12; ++i) t[10032 + i] = (-0x1.3333333333333p-1) * t[9824 + i];
   v[628] = v[613] + v[627];
   for (int i = 0; i < 12; ++i) t[10048 + i] = t[9808 + i] + t[10032 + i];
+  for (int i = 0; i < 12; ++i) packed[956 + i] = t[10048 + i];
   v[629] = v[588] + v[625];
   for (int i = 0; i < 12; ++i) t[10064 + i] = t[9408 + i] + t[10000 + i];
   v[630] = v[608] - v[624];
@@ -1423,6 +1544,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 12; ++i) t[10160 + i] = t[10064 + i] + t[10112 + i];
   v[636] = v[465] + v[631];
   for (int i = 0; i < 12; ++i) t[10176 + i] = t[7440 + i] + t[10096 + i];
+  for (int i = 0; i < 12; ++i) packed[968 + i] = t[10176 + i];
   v[637] = v[214] * v[636];
   for (int i = 0; i < 12; ++i) t[10192 + i] = v[636] * t[3424 + i] + v[214] * t[10176 + i];
   v[638] = v[213] * v[636];
@@ -1495,6 +1617,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 12; ++i) t[10736 + i] = t[10720 + i] + t[10016 + i];
   v[672] = v[634] - v[671];
   for (int i = 0; i < 12; ++i) t[10752 + i] = t[10144 + i] - t[10736 + i];
+  for (int i = 0; i < 12; ++i) packed[980 + i] = t[10752 + i];
   v[673] = v[497] + (0x1.ac5cd0369d039p+16);
   for (int i = 0; i < 4; ++i) t[10768 + i] = t[7952 + i];
   v[674] = v[673] + (0x1p+2);
@@ -1523,6 +1646,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 4; ++i) t[10928 + i] = t[10832 + i] - t[10896 + i];
   v[684] = v[683] * (0x1p-1);
   for (int i = 0; i < 4; ++i) t[10944 + i] = (0x1p-1) * t[10928 + i];
+  for (int i = 0; i < 4; ++i) packed[992 + i] = t[10944 + i];
   v[685] = v[682] * (0x1p-1);
   for (int i = 0; i < 4; ++i) t[10960 + i] = (0x1p-1) * t[10912 + i];
   v[686] = v[487] * v[684];
@@ -1533,6 +1657,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 4; ++i) t[11008 + i] = t[10976 + i] + t[8176 + i];
   v[689] = v[688] + v[119];
   for (int i = 0; i < 4; ++i) t[11024 + i] = t[11008 + i] + t[1904 + i];
+  for (int i = 0; i < 4; ++i) packed[996 + i] = t[11024 + i];
   v[690] = v[23] * v[689];
   for (int i = 0; i < 4; ++i) t[11040 + i] = v[689] * t[368 + i] + v[23] * t[11024 + i];
   v[691] = v[39] * v[689];
@@ -1548,6 +1673,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   v[693] = tape_value(n, v);
   const TapePartials d = tape_partials(n, v, 693);
   for (int i = 0; i < 4; ++i) t[11088 + i] = d.a * t[11024 + i];
+  for (int i = 0; i < 4; ++i) packed[1000 + i] = t[11088 + i];
   }
   v[694] = v[39] * v[693];
   for (int i = 0; i < 4; ++i) t[11104 + i] = v[693] * t[624 + i] + v[39] * t[11088 + i];
@@ -1569,6 +1695,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 4; ++i) t[11232 + i] = t[11216 + i] + t[2272 + i];
   v[703] = v[347] + v[702];
   for (int i = 0; i < 4; ++i) t[11248 + i] = t[5552 + i] + t[11232 + i];
+  for (int i = 0; i < 4; ++i) packed[1004 + i] = t[11248 + i];
   v[704] = v[695] + v[113];
   for (int i = 0; i < 4; ++i) t[11264 + i] = t[11120 + i] + t[1808 + i];
   v[705] = v[704] + v[349];
@@ -1617,6 +1744,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 4; ++i) t[11520 + i] = t[11504 + i] + t[1840 + i];
   v[721] = v[720] + v[498];
   for (int i = 0; i < 4; ++i) t[11536 + i] = t[11520 + i] + t[7968 + i];
+  for (int i = 0; i < 4; ++i) packed[1008 + i] = t[11536 + i];
   v[722] = v[718] + v[206];
   for (int i = 0; i < 4; ++i) t[11552 + i] = t[11488 + i] + t[3296 + i];
   v[723] = v[717] + v[114];
@@ -1629,6 +1757,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 4; ++i) t[11616 + i] = t[2944 + i] - t[11440 + i];
   v[727] = v[726] * (0x1p-1);
   for (int i = 0; i < 4; ++i) t[11632 + i] = (0x1p-1) * t[11616 + i];
+  for (int i = 0; i < 4; ++i) packed[1012 + i] = t[11632 + i];
   v[728] = v[716] * (0x1p-1);
   for (int i = 0; i < 4; ++i) t[11648 + i] = (0x1p-1) * t[11456 + i];
   v[729] = v[499] * v[727];
@@ -1655,6 +1784,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 4; ++i) t[11824 + i] = t[11808 + i] + t[2288 + i];
   v[740] = v[346] + v[739];
   for (int i = 0; i < 4; ++i) t[11840 + i] = t[5536 + i] + t[11824 + i];
+  for (int i = 0; i < 4; ++i) packed[1016 + i] = t[11840 + i];
   v[741] = v[728] + v[730];
   for (int i = 0; i < 4; ++i) t[11856 + i] = t[11648 + i] + t[11680 + i];
   v[742] = v[728] - v[730];
@@ -1675,6 +1805,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 4; ++i) t[11984 + i] = t[11968 + i] + t[2304 + i];
   v[750] = v[388] + v[749];
   for (int i = 0; i < 4; ++i) t[12000 + i] = t[6208 + i] + t[11984 + i];
+  for (int i = 0; i < 4; ++i) packed[1020 + i] = t[12000 + i];
   v[751] = v[744] + v[394];
   for (int i = 0; i < 4; ++i) t[12016 + i] = t[11904 + i] + t[6304 + i];
   v[752] = v[751] + v[109];
@@ -1688,17 +1819,20 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   v[755] = tape_value(n, v);
   const TapePartials d = tape_partials(n, v, 755);
   for (int i = 0; i < 4; ++i) t[12080 + i] = d.a * t[12000 + i];
+  for (int i = 0; i < 4; ++i) packed[1024 + i] = t[12080 + i];
   }
   {
   static constexpr TapeNode n{TapeOp::kConstDiv, 21, -1, (0x1p+0)};
   v[756] = tape_value(n, v);
   const TapePartials d = tape_partials(n, v, 756);
   for (int i = 0; i < 4; ++i) t[12096 + i] = d.a * t[336 + i];
+  for (int i = 0; i < 4; ++i) packed[1028 + i] = t[12096 + i];
   }
   v[757] = v[672] * v[755];
   for (int i = 0; i < 12; ++i) t[12112 + i] = v[755] * t[10752 + i] + v[672] * t[12080 + i];
   v[758] = v[364] * v[755];
   for (int i = 0; i < 4; ++i) t[12128 + i] = v[755] * t[5824 + i] + v[364] * t[12080 + i];
+  for (int i = 0; i < 4; ++i) packed[1032 + i] = t[12128 + i];
   v[759] = v[758] * v[672];
   for (int i = 0; i < 12; ++i) t[12144 + i] = v[672] * t[12128 + i] + v[758] * t[10752 + i];
   v[760] = v[758] * v[364];
@@ -1713,6 +1847,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 4; ++i) t[12224 + i] = v[740] * t[12128 + i] + v[758] * t[11840 + i];
   v[765] = v[363] * v[755];
   for (int i = 0; i < 4; ++i) t[12240 + i] = v[755] * t[5808 + i] + v[363] * t[12080 + i];
+  for (int i = 0; i < 4; ++i) packed[1036 + i] = t[12240 + i];
   v[766] = v[765] * v[672];
   for (int i = 0; i < 12; ++i) t[12256 + i] = v[672] * t[12240 + i] + v[765] * t[10752 + i];
   v[767] = v[765] * v[363];
@@ -1725,6 +1860,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 4; ++i) t[12320 + i] = v[740] * t[12240 + i] + v[765] * t[11840 + i];
   v[771] = v[721] * v[755];
   for (int i = 0; i < 4; ++i) t[12336 + i] = v[755] * t[11536 + i] + v[721] * t[12080 + i];
+  for (int i = 0; i < 4; ++i) packed[1040 + i] = t[12336 + i];
   v[772] = v[771] * v[672];
   for (int i = 0; i < 12; ++i) t[12352 + i] = v[672] * t[12336 + i] + v[771] * t[10752 + i];
   v[773] = v[771] * v[721];
@@ -1735,6 +1871,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 4; ++i) t[12400 + i] = v[740] * t[12336 + i] + v[771] * t[11840 + i];
   v[776] = v[703] * v[755];
   for (int i = 0; i < 4; ++i) t[12416 + i] = v[755] * t[11248 + i] + v[703] * t[12080 + i];
+  for (int i = 0; i < 4; ++i) packed[1044 + i] = t[12416 + i];
   v[777] = v[776] * v[672];
   for (int i = 0; i < 12; ++i) t[12432 + i] = v[672] * t[12416 + i] + v[776] * t[10752 + i];
   v[778] = v[776] * v[703];
@@ -1743,22 +1880,27 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 4; ++i) t[12464 + i] = v[740] * t[12416 + i] + v[776] * t[11840 + i];
   v[780] = v[740] * v[755];
   for (int i = 0; i < 4; ++i) t[12480 + i] = v[755] * t[11840 + i] + v[740] * t[12080 + i];
+  for (int i = 0; i < 4; ++i) packed[1048 + i] = t[12480 + i];
   v[781] = v[780] * v[672];
   for (int i = 0; i < 12; ++i) t[12496 + i] = v[672] * t[12480 + i] + v[780] * t[10752 + i];
   v[782] = v[780] * v[740];
   for (int i = 0; i < 4; ++i) t[12512 + i] = v[740] * t[12480 + i] + v[780] * t[11840 + i];
   v[783] = v[754] - v[782];
   for (int i = 0; i < 4; ++i) t[12528 + i] = t[12064 + i] - t[12512 + i];
+  for (int i = 0; i < 4; ++i) packed[1052 + i] = t[12528 + i];
   v[784] = v[664] - v[781];
   for (int i = 0; i < 12; ++i) t[12544 + i] = t[10624 + i] - t[12496 + i];
+  for (int i = 0; i < 12; ++i) packed[1056 + i] = t[12544 + i];
   v[785] = v[700] - v[779];
   for (int i = 0; i < 4; ++i) t[12560 + i] = t[11200 + i] - t[12464 + i];
+  for (int i = 0; i < 4; ++i) packed[1068 + i] = t[12560 + i];
   v[786] = v[737] - v[778];
   for (int i = 0; i < 4; ++i) t[12576 + i] = t[11792 + i] - t[12448 + i];
   v[787] = v[665] - v[777];
   for (int i = 0; i < 12; ++i) t[12592 + i] = t[10640 + i] - t[12432 + i];
   v[788] = v[705] - v[775];
   for (int i = 0; i < 4; ++i) t[12608 + i] = t[11280 + i] - t[12400 + i];
+  for (int i = 0; i < 4; ++i) packed[1072 + i] = t[12608 + i];
   v[789] = v[725] - v[774];
   for (int i = 0; i < 4; ++i) t[12624 + i] = t[11600 + i] - t[12384 + i];
   v[790] = v[722] - v[773];
@@ -1767,6 +1909,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 12; ++i) t[12656 + i] = t[10688 + i] - t[12352 + i];
   v[792] = v[359] - v[770];
   for (int i = 0; i < 4; ++i) t[12672 + i] = t[5744 + i] - t[12320 + i];
+  for (int i = 0; i < 4; ++i) packed[1076 + i] = t[12672 + i];
   v[793] = v[360] - v[769];
   for (int i = 0; i < 4; ++i) t[12688 + i] = t[5760 + i] - t[12304 + i];
   v[794] = v[245] - v[768];
@@ -1777,6 +1920,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 16; ++i) t[12736 + i] = t[10672 + i] - t[12256 + i];
   v[797] = v[361] - v[764];
   for (int i = 0; i < 4; ++i) t[12752 + i] = t[5776 + i] - t[12224 + i];
+  for (int i = 0; i < 4; ++i) packed[1080 + i] = t[12752 + i];
   v[798] = v[362] - v[763];
   for (int i = 0; i < 4; ++i) t[12768 + i] = t[5792 + i] - t[12208 + i];
   v[799] = v[243] - v[762];
@@ -1792,11 +1936,13 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   v[803] = tape_value(n, v);
   const TapePartials d = tape_partials(n, v, 803);
   for (int i = 0; i < 4; ++i) t[12848 + i] = d.a * t[12528 + i];
+  for (int i = 0; i < 4; ++i) packed[1084 + i] = t[12848 + i];
   }
   v[804] = v[784] * v[803];
   for (int i = 0; i < 12; ++i) t[12864 + i] = v[803] * t[12544 + i] + v[784] * t[12848 + i];
   v[805] = v[797] * v[803];
   for (int i = 0; i < 4; ++i) t[12880 + i] = v[803] * t[12752 + i] + v[797] * t[12848 + i];
+  for (int i = 0; i < 4; ++i) packed[1088 + i] = t[12880 + i];
   v[806] = v[805] * v[784];
   for (int i = 0; i < 12; ++i) t[12896 + i] = v[784] * t[12880 + i] + v[805] * t[12544 + i];
   v[807] = v[805] * v[797];
@@ -1809,6 +1955,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 4; ++i) t[12960 + i] = v[785] * t[12880 + i] + v[805] * t[12560 + i];
   v[811] = v[792] * v[803];
   for (int i = 0; i < 4; ++i) t[12976 + i] = v[803] * t[12672 + i] + v[792] * t[12848 + i];
+  for (int i = 0; i < 4; ++i) packed[1092 + i] = t[12976 + i];
   v[812] = v[811] * v[784];
   for (int i = 0; i < 12; ++i) t[12992 + i] = v[784] * t[12976 + i] + v[811] * t[12544 + i];
   v[813] = v[811] * v[792];
@@ -1819,6 +1966,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 4; ++i) t[13040 + i] = v[785] * t[12976 + i] + v[811] * t[12560 + i];
   v[816] = v[788] * v[803];
   for (int i = 0; i < 4; ++i) t[13056 + i] = v[803] * t[12608 + i] + v[788] * t[12848 + i];
+  for (int i = 0; i < 4; ++i) packed[1096 + i] = t[13056 + i];
   v[817] = v[816] * v[784];
   for (int i = 0; i < 12; ++i) t[13072 + i] = v[784] * t[13056 + i] + v[816] * t[12544 + i];
   v[818] = v[816] * v[788];
@@ -1827,22 +1975,27 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 4; ++i) t[13104 + i] = v[785] * t[13056 + i] + v[816] * t[12560 + i];
   v[820] = v[785] * v[803];
   for (int i = 0; i < 4; ++i) t[13120 + i] = v[803] * t[12560 + i] + v[785] * t[12848 + i];
+  for (int i = 0; i < 4; ++i) packed[1100 + i] = t[13120 + i];
   v[821] = v[820] * v[784];
   for (int i = 0; i < 12; ++i) t[13136 + i] = v[784] * t[13120 + i] + v[820] * t[12544 + i];
   v[822] = v[820] * v[785];
   for (int i = 0; i < 4; ++i) t[13152 + i] = v[785] * t[13120 + i] + v[820] * t[12560 + i];
   v[823] = v[786] - v[822];
   for (int i = 0; i < 4; ++i) t[13168 + i] = t[12576 + i] - t[13152 + i];
+  for (int i = 0; i < 4; ++i) packed[1104 + i] = t[13168 + i];
   v[824] = v[787] - v[821];
   for (int i = 0; i < 12; ++i) t[13184 + i] = t[12592 + i] - t[13136 + i];
+  for (int i = 0; i < 12; ++i) packed[1108 + i] = t[13184 + i];
   v[825] = v[789] - v[819];
   for (int i = 0; i < 4; ++i) t[13200 + i] = t[12624 + i] - t[13104 + i];
+  for (int i = 0; i < 4; ++i) packed[1120 + i] = t[13200 + i];
   v[826] = v[790] - v[818];
   for (int i = 0; i < 4; ++i) t[13216 + i] = t[12640 + i] - t[13088 + i];
   v[827] = v[791] - v[817];
   for (int i = 0; i < 12; ++i) t[13232 + i] = t[12656 + i] - t[13072 + i];
   v[828] = v[793] - v[815];
   for (int i = 0; i < 4; ++i) t[13248 + i] = t[12688 + i] - t[13040 + i];
+  for (int i = 0; i < 4; ++i) packed[1124 + i] = t[13248 + i];
   v[829] = v[794] - v[814];
   for (int i = 0; i < 4; ++i) t[13264 + i] = t[12704 + i] - t[13024 + i];
   v[830] = v[795] - v[813];
@@ -1851,6 +2004,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 16; ++i) t[13296 + i] = t[12736 + i] - t[12992 + i];
   v[832] = v[798] - v[810];
   for (int i = 0; i < 4; ++i) t[13312 + i] = t[12768 + i] - t[12960 + i];
+  for (int i = 0; i < 4; ++i) packed[1128 + i] = t[13312 + i];
   v[833] = v[799] - v[809];
   for (int i = 0; i < 4; ++i) t[13328 + i] = t[12784 + i] - t[12944 + i];
   v[834] = v[800] - v[808];
@@ -1864,11 +2018,13 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   v[837] = tape_value(n, v);
   const TapePartials d = tape_partials(n, v, 837);
   for (int i = 0; i < 4; ++i) t[13392 + i] = d.a * t[13168 + i];
+  for (int i = 0; i < 4; ++i) packed[1132 + i] = t[13392 + i];
   }
   v[838] = v[824] * v[837];
   for (int i = 0; i < 12; ++i) t[13408 + i] = v[837] * t[13184 + i] + v[824] * t[13392 + i];
   v[839] = v[832] * v[837];
   for (int i = 0; i < 4; ++i) t[13424 + i] = v[837] * t[13312 + i] + v[832] * t[13392 + i];
+  for (int i = 0; i < 4; ++i) packed[1136 + i] = t[13424 + i];
   v[840] = v[839] * v[824];
   for (int i = 0; i < 12; ++i) t[13440 + i] = v[824] * t[13424 + i] + v[839] * t[13184 + i];
   v[841] = v[839] * v[832];
@@ -1879,6 +2035,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 4; ++i) t[13488 + i] = v[825] * t[13424 + i] + v[839] * t[13200 + i];
   v[844] = v[828] * v[837];
   for (int i = 0; i < 4; ++i) t[13504 + i] = v[837] * t[13248 + i] + v[828] * t[13392 + i];
+  for (int i = 0; i < 4; ++i) packed[1140 + i] = t[13504 + i];
   v[845] = v[844] * v[824];
   for (int i = 0; i < 12; ++i) t[13520 + i] = v[824] * t[13504 + i] + v[844] * t[13184 + i];
   v[846] = v[844] * v[828];
@@ -1887,22 +2044,27 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 4; ++i) t[13552 + i] = v[825] * t[13504 + i] + v[844] * t[13200 + i];
   v[848] = v[825] * v[837];
   for (int i = 0; i < 4; ++i) t[13568 + i] = v[837] * t[13200 + i] + v[825] * t[13392 + i];
+  for (int i = 0; i < 4; ++i) packed[1144 + i] = t[13568 + i];
   v[849] = v[848] * v[824];
   for (int i = 0; i < 12; ++i) t[13584 + i] = v[824] * t[13568 + i] + v[848] * t[13184 + i];
   v[850] = v[848] * v[825];
   for (int i = 0; i < 4; ++i) t[13600 + i] = v[825] * t[13568 + i] + v[848] * t[13200 + i];
   v[851] = v[826] - v[850];
   for (int i = 0; i < 4; ++i) t[13616 + i] = t[13216 + i] - t[13600 + i];
+  for (int i = 0; i < 4; ++i) packed[1148 + i] = t[13616 + i];
   v[852] = v[827] - v[849];
   for (int i = 0; i < 12; ++i) t[13632 + i] = t[13232 + i] - t[13584 + i];
+  for (int i = 0; i < 12; ++i) packed[1152 + i] = t[13632 + i];
   v[853] = v[829] - v[847];
   for (int i = 0; i < 4; ++i) t[13648 + i] = t[13264 + i] - t[13552 + i];
+  for (int i = 0; i < 4; ++i) packed[1164 + i] = t[13648 + i];
   v[854] = v[830] - v[846];
   for (int i = 0; i < 4; ++i) t[13664 + i] = t[13280 + i] - t[13536 + i];
   v[855] = v[831] - v[845];
   for (int i = 0; i < 16; ++i) t[13680 + i] = t[13296 + i] - t[13520 + i];
   v[856] = v[833] - v[843];
   for (int i = 0; i < 4; ++i) t[13696 + i] = t[13328 + i] - t[13488 + i];
+  for (int i = 0; i < 4; ++i) packed[1168 + i] = t[13696 + i];
   v[857] = v[834] - v[842];
   for (int i = 0; i < 4; ++i) t[13712 + i] = t[13344 + i] - t[13472 + i];
   v[858] = v[835] - v[841];
@@ -1914,11 +2076,13 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   v[860] = tape_value(n, v);
   const TapePartials d = tape_partials(n, v, 860);
   for (int i = 0; i < 4; ++i) t[13760 + i] = d.a * t[13616 + i];
+  for (int i = 0; i < 4; ++i) packed[1172 + i] = t[13760 + i];
   }
   v[861] = v[852] * v[860];
   for (int i = 0; i < 12; ++i) t[13776 + i] = v[860] * t[13632 + i] + v[852] * t[13760 + i];
   v[862] = v[856] * v[860];
   for (int i = 0; i < 4; ++i) t[13792 + i] = v[860] * t[13696 + i] + v[856] * t[13760 + i];
+  for (int i = 0; i < 4; ++i) packed[1176 + i] = t[13792 + i];
   v[863] = v[862] * v[852];
   for (int i = 0; i < 12; ++i) t[13808 + i] = v[852] * t[13792 + i] + v[862] * t[13632 + i];
   v[864] = v[862] * v[856];
@@ -1927,16 +2091,20 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 4; ++i) t[13840 + i] = v[853] * t[13792 + i] + v[862] * t[13648 + i];
   v[866] = v[853] * v[860];
   for (int i = 0; i < 4; ++i) t[13856 + i] = v[860] * t[13648 + i] + v[853] * t[13760 + i];
+  for (int i = 0; i < 4; ++i) packed[1180 + i] = t[13856 + i];
   v[867] = v[866] * v[852];
   for (int i = 0; i < 12; ++i) t[13872 + i] = v[852] * t[13856 + i] + v[866] * t[13632 + i];
   v[868] = v[866] * v[853];
   for (int i = 0; i < 4; ++i) t[13888 + i] = v[853] * t[13856 + i] + v[866] * t[13648 + i];
   v[869] = v[854] - v[868];
   for (int i = 0; i < 4; ++i) t[13904 + i] = t[13664 + i] - t[13888 + i];
+  for (int i = 0; i < 4; ++i) packed[1184 + i] = t[13904 + i];
   v[870] = v[855] - v[867];
   for (int i = 0; i < 16; ++i) t[13920 + i] = t[13680 + i] - t[13872 + i];
+  for (int i = 0; i < 16; ++i) packed[1188 + i] = t[13920 + i];
   v[871] = v[857] - v[865];
   for (int i = 0; i < 4; ++i) t[13936 + i] = t[13712 + i] - t[13840 + i];
+  for (int i = 0; i < 4; ++i) packed[1204 + i] = t[13936 + i];
   v[872] = v[858] - v[864];
   for (int i = 0; i < 4; ++i) t[13952 + i] = t[13728 + i] - t[13824 + i];
   v[873] = v[859] - v[863];
@@ -1946,27 +2114,33 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   v[874] = tape_value(n, v);
   const TapePartials d = tape_partials(n, v, 874);
   for (int i = 0; i < 4; ++i) t[13984 + i] = d.a * t[13904 + i];
+  for (int i = 0; i < 4; ++i) packed[1208 + i] = t[13984 + i];
   }
   v[875] = v[870] * v[874];
   for (int i = 0; i < 16; ++i) t[14000 + i] = v[874] * t[13920 + i] + v[870] * t[13984 + i];
   v[876] = v[871] * v[874];
   for (int i = 0; i < 4; ++i) t[14016 + i] = v[874] * t[13936 + i] + v[871] * t[13984 + i];
+  for (int i = 0; i < 4; ++i) packed[1212 + i] = t[14016 + i];
   v[877] = v[876] * v[870];
   for (int i = 0; i < 16; ++i) t[14032 + i] = v[870] * t[14016 + i] + v[876] * t[13920 + i];
   v[878] = v[876] * v[871];
   for (int i = 0; i < 4; ++i) t[14048 + i] = v[871] * t[14016 + i] + v[876] * t[13936 + i];
   v[879] = v[872] - v[878];
   for (int i = 0; i < 4; ++i) t[14064 + i] = t[13952 + i] - t[14048 + i];
+  for (int i = 0; i < 4; ++i) packed[1216 + i] = t[14064 + i];
   v[880] = v[873] - v[877];
   for (int i = 0; i < 16; ++i) t[14080 + i] = t[13968 + i] - t[14032 + i];
+  for (int i = 0; i < 16; ++i) packed[1220 + i] = t[14080 + i];
   {
   static constexpr TapeNode n{TapeOp::kConstDiv, 879, -1, (0x1p+0)};
   v[881] = tape_value(n, v);
   const TapePartials d = tape_partials(n, v, 881);
   for (int i = 0; i < 4; ++i) t[14096 + i] = d.a * t[14064 + i];
+  for (int i = 0; i < 4; ++i) packed[1236 + i] = t[14096 + i];
   }
   v[882] = v[880] * v[881];
   for (int i = 0; i < 16; ++i) t[14112 + i] = v[881] * t[14080 + i] + v[880] * t[14096 + i];
+  for (int i = 0; i < 16; ++i) packed[1240 + i] = t[14112 + i];
   v[883] = v[758] * v[882];
   for (int i = 0; i < 16; ++i) t[14128 + i] = v[882] * t[12128 + i] + v[758] * t[14112 + i];
   v[884] = v[805] * v[882];
@@ -1979,6 +2153,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 16; ++i) t[14192 + i] = v[882] * t[14016 + i] + v[876] * t[14112 + i];
   v[888] = v[875] - v[887];
   for (int i = 0; i < 16; ++i) t[14208 + i] = t[14000 + i] - t[14192 + i];
+  for (int i = 0; i < 16; ++i) packed[1256 + i] = t[14208 + i];
   v[889] = v[765] * v[888];
   for (int i = 0; i < 16; ++i) t[14224 + i] = v[888] * t[12240 + i] + v[765] * t[14208 + i];
   v[890] = v[811] * v[888];
@@ -1991,6 +2166,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 16; ++i) t[14288 + i] = t[13776 + i] - t[14272 + i];
   v[894] = v[893] - v[886];
   for (int i = 0; i < 16; ++i) t[14304 + i] = t[14288 + i] - t[14176 + i];
+  for (int i = 0; i < 16; ++i) packed[1272 + i] = t[14304 + i];
   v[895] = v[771] * v[894];
   for (int i = 0; i < 16; ++i) t[14320 + i] = v[894] * t[12336 + i] + v[771] * t[14304 + i];
   v[896] = v[816] * v[894];
@@ -2003,6 +2179,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 16; ++i) t[14384 + i] = t[14368 + i] - t[14256 + i];
   v[900] = v[899] - v[885];
   for (int i = 0; i < 16; ++i) t[14400 + i] = t[14384 + i] - t[14160 + i];
+  for (int i = 0; i < 16; ++i) packed[1288 + i] = t[14400 + i];
   v[901] = v[776] * v[900];
   for (int i = 0; i < 16; ++i) t[14416 + i] = v[900] * t[12416 + i] + v[776] * t[14400 + i];
   v[902] = v[820] * v[900];
@@ -2017,8 +2194,10 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 16; ++i) t[14496 + i] = t[14480 + i] - t[14240 + i];
   v[907] = v[906] - v[884];
   for (int i = 0; i < 16; ++i) t[14512 + i] = t[14496 + i] - t[14144 + i];
+  for (int i = 0; i < 16; ++i) packed[1304 + i] = t[14512 + i];
   v[908] = v[122] + v[907];
   for (int i = 0; i < 16; ++i) t[14528 + i] = t[1952 + i] + t[14512 + i];
+  for (int i = 0; i < 16; ++i) packed[1320 + i] = t[14528 + i];
   v[909] = v[22] * v[908];
   for (int i = 0; i < 16; ++i) t[14544 + i] = v[908] * t[352 + i] + v[22] * t[14528 + i];
   v[910] = v[17] * v[908];
@@ -2037,6 +2216,7 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 16; ++i) t[14656 + i] = t[14640 + i] - t[14128 + i];
   v[917] = v[215] + v[916];
   for (int i = 0; i < 16; ++i) t[14672 + i] = t[3440 + i] + t[14656 + i];
+  for (int i = 0; i < 16; ++i) packed[1336 + i] = t[14672 + i];
   v[918] = v[17] * v[917];
   for (int i = 0; i < 16; ++i) t[14688 + i] = v[917] * t[272 + i] + v[17] * t[14672 + i];
   v[919] = v[22] * v[917];
@@ -2045,15 +2225,17 @@ DCOL_VECTOR_CLONES void forward(const double* __restrict z, double* __restrict v
   for (int i = 0; i < 16; ++i) t[14720 + i] = t[14688 + i] + t[14544 + i];
   v[921] = v[919] - v[910];
   for (int i = 0; i < 16; ++i) t[14736 + i] = t[14704 + i] - t[14560 + i];
+  for (int i = 0; i < 16; ++i) packed[1352 + i] = t[14736 + i];
   v[922] = v[921] * v[756];
   for (int i = 0; i < 16; ++i) t[14752 + i] = v[756] * t[14736 + i] + v[921] * t[12096 + i];
+  for (int i = 0; i < 16; ++i) packed[1368 + i] = t[14752 + i];
   v[923] = v[16] * v[922];
   for (int i = 0; i < 16; ++i) t[14768 + i] = v[922] * t[256 + i] + v[16] * t[14752 + i];
   v[924] = v[903] - v[923];
   for (int i = 0; i < 16; ++i) t[14784 + i] = t[14448 + i] - t[14768 + i];
 }
 
-DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __restrict t, const double* __restrict weights, double* __restrict abar, double* __restrict half) {
+DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __restrict packed, const double* __restrict weights, double* __restrict abar, double* __restrict half) {
   for (int k = 0; k < 925; ++k) abar[k] = 0.0;
   for (int i = 0; i < 256; ++i) half[i] = 0.0;
   abar[9] += weights[0];
@@ -2079,8 +2261,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 3; i < 4; ++i) {
-        const double si = s * t[256 + i];
-        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * t[14752 + j];
+        const double si = s * packed[44 + i];
+        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * packed[1368 + j];
       }
     }
     }
@@ -2092,8 +2274,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 14; ++i) {
-        const double si = s * t[14736 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[12096 + j];
+        const double si = s * packed[1352 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1028 + j];
       }
     }
     }
@@ -2113,8 +2295,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 5; i < 6; ++i) {
-        const double si = s * t[352 + i];
-        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * t[14672 + j];
+        const double si = s * packed[56 + i];
+        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * packed[1336 + j];
       }
     }
     }
@@ -2126,8 +2308,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 5; i < 6; ++i) {
-        const double si = s * t[272 + i];
-        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * t[14672 + j];
+        const double si = s * packed[44 + i];
+        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * packed[1336 + j];
       }
     }
     }
@@ -2163,8 +2345,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12480 + i];
-        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * t[14512 + j];
+        const double si = s * packed[1048 + i];
+        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * packed[1304 + j];
       }
     }
     }
@@ -2176,8 +2358,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 5; i < 6; ++i) {
-        const double si = s * t[272 + i];
-        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * t[14528 + j];
+        const double si = s * packed[44 + i];
+        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * packed[1320 + j];
       }
     }
     }
@@ -2189,8 +2371,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 5; i < 6; ++i) {
-        const double si = s * t[352 + i];
-        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * t[14528 + j];
+        const double si = s * packed[56 + i];
+        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * packed[1320 + j];
       }
     }
     }
@@ -2226,8 +2408,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[13120 + i];
-        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * t[14400 + j];
+        const double si = s * packed[1100 + i];
+        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * packed[1288 + j];
       }
     }
     }
@@ -2239,8 +2421,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12416 + i];
-        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * t[14400 + j];
+        const double si = s * packed[1044 + i];
+        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * packed[1288 + j];
       }
     }
     }
@@ -2264,8 +2446,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[13568 + i];
-        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * t[14304 + j];
+        const double si = s * packed[1144 + i];
+        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * packed[1272 + j];
       }
     }
     }
@@ -2277,8 +2459,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[13056 + i];
-        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * t[14304 + j];
+        const double si = s * packed[1096 + i];
+        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * packed[1272 + j];
       }
     }
     }
@@ -2290,8 +2472,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12336 + i];
-        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * t[14304 + j];
+        const double si = s * packed[1040 + i];
+        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * packed[1272 + j];
       }
     }
     }
@@ -2311,8 +2493,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[13856 + i];
-        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * t[14208 + j];
+        const double si = s * packed[1180 + i];
+        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * packed[1256 + j];
       }
     }
     }
@@ -2324,8 +2506,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[13504 + i];
-        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * t[14208 + j];
+        const double si = s * packed[1140 + i];
+        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * packed[1256 + j];
       }
     }
     }
@@ -2337,8 +2519,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12976 + i];
-        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * t[14208 + j];
+        const double si = s * packed[1092 + i];
+        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * packed[1256 + j];
       }
     }
     }
@@ -2350,8 +2532,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12240 + i];
-        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * t[14208 + j];
+        const double si = s * packed[1036 + i];
+        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * packed[1256 + j];
       }
     }
     }
@@ -2367,8 +2549,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[14016 + i];
-        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * t[14112 + j];
+        const double si = s * packed[1212 + i];
+        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * packed[1240 + j];
       }
     }
     }
@@ -2380,8 +2562,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[13792 + i];
-        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * t[14112 + j];
+        const double si = s * packed[1176 + i];
+        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * packed[1240 + j];
       }
     }
     }
@@ -2393,8 +2575,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[13424 + i];
-        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * t[14112 + j];
+        const double si = s * packed[1136 + i];
+        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * packed[1240 + j];
       }
     }
     }
@@ -2406,8 +2588,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12880 + i];
-        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * t[14112 + j];
+        const double si = s * packed[1088 + i];
+        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * packed[1240 + j];
       }
     }
     }
@@ -2419,8 +2601,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12128 + i];
-        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * t[14112 + j];
+        const double si = s * packed[1032 + i];
+        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * packed[1240 + j];
       }
     }
     }
@@ -2432,8 +2614,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 14; ++i) {
-        const double si = s * t[14080 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[14096 + j];
+        const double si = s * packed[1220 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1236 + j];
       }
     }
     }
@@ -2446,8 +2628,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = 0.5 * az * d.aa;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[14064 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[14064 + j];
+        const double si = s * packed[1216 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1216 + j];
       }
     }
     }
@@ -2467,8 +2649,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[14016 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[13936 + j];
+        const double si = s * packed[1212 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1204 + j];
       }
     }
     }
@@ -2480,8 +2662,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[14016 + i];
-        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * t[13920 + j];
+        const double si = s * packed[1212 + i];
+        for (int j = 0; j < 16; ++j) half[i * 16 + j] += si * packed[1188 + j];
       }
     }
     }
@@ -2493,8 +2675,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[13936 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[13984 + j];
+        const double si = s * packed[1204 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1208 + j];
       }
     }
     }
@@ -2506,8 +2688,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 13; ++i) {
-        const double si = s * t[13920 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[13984 + j];
+        const double si = s * packed[1188 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1208 + j];
       }
     }
     }
@@ -2520,8 +2702,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = 0.5 * az * d.aa;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[13904 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[13904 + j];
+        const double si = s * packed[1184 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1184 + j];
       }
     }
     }
@@ -2553,8 +2735,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[13856 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[13648 + j];
+        const double si = s * packed[1180 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1164 + j];
       }
     }
     }
@@ -2566,8 +2748,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[13856 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[13632 + j];
+        const double si = s * packed[1180 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[1152 + j];
       }
     }
     }
@@ -2579,8 +2761,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[13648 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[13760 + j];
+        const double si = s * packed[1164 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1172 + j];
       }
     }
     }
@@ -2592,8 +2774,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[13792 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[13648 + j];
+        const double si = s * packed[1176 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1164 + j];
       }
     }
     }
@@ -2605,8 +2787,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[13792 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[13696 + j];
+        const double si = s * packed[1176 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1168 + j];
       }
     }
     }
@@ -2618,8 +2800,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[13792 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[13632 + j];
+        const double si = s * packed[1176 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[1152 + j];
       }
     }
     }
@@ -2631,8 +2813,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[13696 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[13760 + j];
+        const double si = s * packed[1168 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1172 + j];
       }
     }
     }
@@ -2644,8 +2826,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 12; ++i) {
-        const double si = s * t[13632 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[13760 + j];
+        const double si = s * packed[1152 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1172 + j];
       }
     }
     }
@@ -2658,8 +2840,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = 0.5 * az * d.aa;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[13616 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[13616 + j];
+        const double si = s * packed[1148 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1148 + j];
       }
     }
     }
@@ -2707,8 +2889,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[13568 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[13200 + j];
+        const double si = s * packed[1144 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1120 + j];
       }
     }
     }
@@ -2720,8 +2902,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[13568 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[13184 + j];
+        const double si = s * packed[1144 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[1108 + j];
       }
     }
     }
@@ -2733,8 +2915,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[13200 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[13392 + j];
+        const double si = s * packed[1120 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1132 + j];
       }
     }
     }
@@ -2746,8 +2928,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[13504 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[13200 + j];
+        const double si = s * packed[1140 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1120 + j];
       }
     }
     }
@@ -2759,8 +2941,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[13504 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[13248 + j];
+        const double si = s * packed[1140 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1124 + j];
       }
     }
     }
@@ -2772,8 +2954,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[13504 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[13184 + j];
+        const double si = s * packed[1140 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[1108 + j];
       }
     }
     }
@@ -2785,8 +2967,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[13248 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[13392 + j];
+        const double si = s * packed[1124 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1132 + j];
       }
     }
     }
@@ -2798,8 +2980,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[13424 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[13200 + j];
+        const double si = s * packed[1136 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1120 + j];
       }
     }
     }
@@ -2811,8 +2993,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[13424 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[13248 + j];
+        const double si = s * packed[1136 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1124 + j];
       }
     }
     }
@@ -2824,8 +3006,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[13424 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[13312 + j];
+        const double si = s * packed[1136 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1128 + j];
       }
     }
     }
@@ -2837,8 +3019,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[13424 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[13184 + j];
+        const double si = s * packed[1136 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[1108 + j];
       }
     }
     }
@@ -2850,8 +3032,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[13312 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[13392 + j];
+        const double si = s * packed[1128 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1132 + j];
       }
     }
     }
@@ -2863,8 +3045,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 11; ++i) {
-        const double si = s * t[13184 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[13392 + j];
+        const double si = s * packed[1108 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1132 + j];
       }
     }
     }
@@ -2877,8 +3059,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = 0.5 * az * d.aa;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[13168 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[13168 + j];
+        const double si = s * packed[1104 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1104 + j];
       }
     }
     }
@@ -2946,8 +3128,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[13120 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[12560 + j];
+        const double si = s * packed[1100 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1068 + j];
       }
     }
     }
@@ -2959,8 +3141,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[13120 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[12544 + j];
+        const double si = s * packed[1100 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[1056 + j];
       }
     }
     }
@@ -2972,8 +3154,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12560 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[12848 + j];
+        const double si = s * packed[1068 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1084 + j];
       }
     }
     }
@@ -2985,8 +3167,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[13056 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[12560 + j];
+        const double si = s * packed[1096 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1068 + j];
       }
     }
     }
@@ -2998,8 +3180,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[13056 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[12608 + j];
+        const double si = s * packed[1096 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1072 + j];
       }
     }
     }
@@ -3011,8 +3193,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[13056 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[12544 + j];
+        const double si = s * packed[1096 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[1056 + j];
       }
     }
     }
@@ -3024,8 +3206,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12608 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[12848 + j];
+        const double si = s * packed[1072 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1084 + j];
       }
     }
     }
@@ -3037,8 +3219,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12976 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[12560 + j];
+        const double si = s * packed[1092 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1068 + j];
       }
     }
     }
@@ -3050,8 +3232,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12976 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[12608 + j];
+        const double si = s * packed[1092 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1072 + j];
       }
     }
     }
@@ -3063,8 +3245,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12976 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[12672 + j];
+        const double si = s * packed[1092 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1076 + j];
       }
     }
     }
@@ -3076,8 +3258,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12976 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[12544 + j];
+        const double si = s * packed[1092 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[1056 + j];
       }
     }
     }
@@ -3089,8 +3271,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12672 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[12848 + j];
+        const double si = s * packed[1076 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1084 + j];
       }
     }
     }
@@ -3102,8 +3284,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12880 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[12560 + j];
+        const double si = s * packed[1088 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1068 + j];
       }
     }
     }
@@ -3115,8 +3297,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12880 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[12608 + j];
+        const double si = s * packed[1088 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1072 + j];
       }
     }
     }
@@ -3128,8 +3310,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12880 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[12672 + j];
+        const double si = s * packed[1088 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1076 + j];
       }
     }
     }
@@ -3141,8 +3323,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12880 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[12752 + j];
+        const double si = s * packed[1088 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1080 + j];
       }
     }
     }
@@ -3154,8 +3336,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12880 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[12544 + j];
+        const double si = s * packed[1088 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[1056 + j];
       }
     }
     }
@@ -3167,8 +3349,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12752 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[12848 + j];
+        const double si = s * packed[1080 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1084 + j];
       }
     }
     }
@@ -3180,8 +3362,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 11; ++i) {
-        const double si = s * t[12544 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[12848 + j];
+        const double si = s * packed[1056 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1084 + j];
       }
     }
     }
@@ -3194,8 +3376,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = 0.5 * az * d.aa;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12528 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[12528 + j];
+        const double si = s * packed[1052 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1052 + j];
       }
     }
     }
@@ -3287,8 +3469,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12480 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[11840 + j];
+        const double si = s * packed[1048 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1016 + j];
       }
     }
     }
@@ -3300,8 +3482,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12480 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[10752 + j];
+        const double si = s * packed[1048 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[980 + j];
       }
     }
     }
@@ -3313,8 +3495,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[11840 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[12080 + j];
+        const double si = s * packed[1016 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1024 + j];
       }
     }
     }
@@ -3326,8 +3508,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12416 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[11840 + j];
+        const double si = s * packed[1044 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1016 + j];
       }
     }
     }
@@ -3339,8 +3521,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12416 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[11248 + j];
+        const double si = s * packed[1044 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1004 + j];
       }
     }
     }
@@ -3352,8 +3534,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12416 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[10752 + j];
+        const double si = s * packed[1044 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[980 + j];
       }
     }
     }
@@ -3365,8 +3547,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[11248 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[12080 + j];
+        const double si = s * packed[1004 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1024 + j];
       }
     }
     }
@@ -3378,8 +3560,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12336 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[11840 + j];
+        const double si = s * packed[1040 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1016 + j];
       }
     }
     }
@@ -3391,8 +3573,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12336 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[11248 + j];
+        const double si = s * packed[1040 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1004 + j];
       }
     }
     }
@@ -3404,8 +3586,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12336 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[11536 + j];
+        const double si = s * packed[1040 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1008 + j];
       }
     }
     }
@@ -3417,8 +3599,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12336 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[10752 + j];
+        const double si = s * packed[1040 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[980 + j];
       }
     }
     }
@@ -3430,8 +3612,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[11536 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[12080 + j];
+        const double si = s * packed[1008 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1024 + j];
       }
     }
     }
@@ -3443,8 +3625,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12240 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[11840 + j];
+        const double si = s * packed[1036 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1016 + j];
       }
     }
     }
@@ -3456,8 +3638,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12240 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[11248 + j];
+        const double si = s * packed[1036 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1004 + j];
       }
     }
     }
@@ -3469,8 +3651,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12240 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[11536 + j];
+        const double si = s * packed[1036 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1008 + j];
       }
     }
     }
@@ -3482,8 +3664,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12240 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[5808 + j];
+        const double si = s * packed[1036 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[484 + j];
       }
     }
     }
@@ -3495,8 +3677,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12240 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[10752 + j];
+        const double si = s * packed[1036 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[980 + j];
       }
     }
     }
@@ -3508,8 +3690,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[5808 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[12080 + j];
+        const double si = s * packed[484 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1024 + j];
       }
     }
     }
@@ -3521,8 +3703,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12128 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[11840 + j];
+        const double si = s * packed[1032 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1016 + j];
       }
     }
     }
@@ -3534,8 +3716,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12128 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[11248 + j];
+        const double si = s * packed[1032 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1004 + j];
       }
     }
     }
@@ -3547,8 +3729,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12128 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[11536 + j];
+        const double si = s * packed[1032 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1008 + j];
       }
     }
     }
@@ -3560,8 +3742,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12128 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[5808 + j];
+        const double si = s * packed[1032 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[484 + j];
       }
     }
     }
@@ -3573,8 +3755,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12128 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[5824 + j];
+        const double si = s * packed[1032 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[488 + j];
       }
     }
     }
@@ -3586,8 +3768,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12128 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[10752 + j];
+        const double si = s * packed[1032 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[980 + j];
       }
     }
     }
@@ -3599,8 +3781,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[5824 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[12080 + j];
+        const double si = s * packed[488 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1024 + j];
       }
     }
     }
@@ -3612,8 +3794,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 11; ++i) {
-        const double si = s * t[10752 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[12080 + j];
+        const double si = s * packed[980 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1024 + j];
       }
     }
     }
@@ -3626,8 +3808,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = 0.5 * az * d.aa;
     if (s != 0.0) {
       for (int i = 3; i < 4; ++i) {
-        const double si = s * t[336 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[336 + j];
+        const double si = s * packed[56 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[56 + j];
       }
     }
     }
@@ -3640,8 +3822,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = 0.5 * az * d.aa;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[12000 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[12000 + j];
+        const double si = s * packed[1020 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1020 + j];
       }
     }
     }
@@ -3742,8 +3924,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 3; ++i) {
-        const double si = s * t[7856 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[11632 + j];
+        const double si = s * packed[740 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1012 + j];
       }
     }
     }
@@ -3755,8 +3937,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 3; ++i) {
-        const double si = s * t[7984 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[11632 + j];
+        const double si = s * packed[756 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1012 + j];
       }
     }
     }
@@ -3890,8 +4072,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 3; ++i) {
-        const double si = s * t[368 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[11088 + j];
+        const double si = s * packed[64 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1000 + j];
       }
     }
     }
@@ -3903,8 +4085,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 3; ++i) {
-        const double si = s * t[624 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[11088 + j];
+        const double si = s * packed[100 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[1000 + j];
       }
     }
     }
@@ -3922,8 +4104,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 3; ++i) {
-        const double si = s * t[624 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[11024 + j];
+        const double si = s * packed[100 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[996 + j];
       }
     }
     }
@@ -3935,8 +4117,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 3; ++i) {
-        const double si = s * t[368 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[11024 + j];
+        const double si = s * packed[64 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[996 + j];
       }
     }
     }
@@ -3956,8 +4138,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 1; ++i) {
-        const double si = s * t[7840 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[10944 + j];
+        const double si = s * packed[736 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[992 + j];
       }
     }
     }
@@ -3969,8 +4151,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 1; ++i) {
-        const double si = s * t[7792 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[10944 + j];
+        const double si = s * packed[732 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[992 + j];
       }
     }
     }
@@ -4138,8 +4320,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 3; ++i) {
-        const double si = s * t[368 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[10048 + j];
+        const double si = s * packed[64 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[956 + j];
       }
     }
     }
@@ -4151,8 +4333,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 3; ++i) {
-        const double si = s * t[624 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[10048 + j];
+        const double si = s * packed[100 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[956 + j];
       }
     }
     }
@@ -4164,8 +4346,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 2; ++i) {
-        const double si = s * t[4672 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[10176 + j];
+        const double si = s * packed[444 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[968 + j];
       }
     }
     }
@@ -4177,8 +4359,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[4624 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[10176 + j];
+        const double si = s * packed[440 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[968 + j];
       }
     }
     }
@@ -4190,8 +4372,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[1600 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[10176 + j];
+        const double si = s * packed[204 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[968 + j];
       }
     }
     }
@@ -4203,8 +4385,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[3408 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[10176 + j];
+        const double si = s * packed[356 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[968 + j];
       }
     }
     }
@@ -4216,8 +4398,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[3424 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[10176 + j];
+        const double si = s * packed[360 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[968 + j];
       }
     }
     }
@@ -4271,8 +4453,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 2; ++i) {
-        const double si = s * t[4672 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[9904 + j];
+        const double si = s * packed[444 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[944 + j];
       }
     }
     }
@@ -4284,8 +4466,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[4608 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[9904 + j];
+        const double si = s * packed[436 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[944 + j];
       }
     }
     }
@@ -4297,8 +4479,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[1552 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[9904 + j];
+        const double si = s * packed[200 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[944 + j];
       }
     }
     }
@@ -4310,8 +4492,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[2528 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[9904 + j];
+        const double si = s * packed[264 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[944 + j];
       }
     }
     }
@@ -4323,8 +4505,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[2448 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[9904 + j];
+        const double si = s * packed[260 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[944 + j];
       }
     }
     }
@@ -4344,8 +4526,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 3; ++i) {
-        const double si = s * t[368 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[9840 + j];
+        const double si = s * packed[64 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[932 + j];
       }
     }
     }
@@ -4357,8 +4539,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 3; ++i) {
-        const double si = s * t[624 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[9840 + j];
+        const double si = s * packed[100 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[932 + j];
       }
     }
     }
@@ -4395,8 +4577,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[4624 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[9664 + j];
+        const double si = s * packed[440 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[920 + j];
       }
     }
     }
@@ -4408,8 +4590,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[4608 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[9664 + j];
+        const double si = s * packed[436 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[920 + j];
       }
     }
     }
@@ -4421,8 +4603,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 2; ++i) {
-        const double si = s * t[2864 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[9664 + j];
+        const double si = s * packed[288 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[920 + j];
       }
     }
     }
@@ -4434,8 +4616,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 2; ++i) {
-        const double si = s * t[2880 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[9664 + j];
+        const double si = s * packed[292 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[920 + j];
       }
     }
     }
@@ -4465,8 +4647,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 1; ++i) {
-        const double si = s * t[384 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[9328 + j];
+        const double si = s * packed[68 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[884 + j];
       }
     }
     }
@@ -4478,8 +4660,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 1; ++i) {
-        const double si = s * t[304 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[9328 + j];
+        const double si = s * packed[52 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[884 + j];
       }
     }
     }
@@ -4491,8 +4673,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 3; ++i) {
-        const double si = s * t[368 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[9472 + j];
+        const double si = s * packed[64 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[896 + j];
       }
     }
     }
@@ -4504,8 +4686,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 3; ++i) {
-        const double si = s * t[624 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[9472 + j];
+        const double si = s * packed[100 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[896 + j];
       }
     }
     }
@@ -4517,8 +4699,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 1; ++i) {
-        const double si = s * t[384 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[9488 + j];
+        const double si = s * packed[68 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[908 + j];
       }
     }
     }
@@ -4530,8 +4712,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 1; ++i) {
-        const double si = s * t[304 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[9488 + j];
+        const double si = s * packed[52 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[908 + j];
       }
     }
     }
@@ -4591,8 +4773,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 1; i < 2; ++i) {
-        const double si = s * t[400 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[9184 + j];
+        const double si = s * packed[72 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[860 + j];
       }
     }
     }
@@ -4604,8 +4786,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 1; i < 2; ++i) {
-        const double si = s * t[608 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[9184 + j];
+        const double si = s * packed[96 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[860 + j];
       }
     }
     }
@@ -4617,8 +4799,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 1; i < 2; ++i) {
-        const double si = s * t[400 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[9216 + j];
+        const double si = s * packed[72 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[872 + j];
       }
     }
     }
@@ -4630,8 +4812,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 1; i < 2; ++i) {
-        const double si = s * t[608 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[9216 + j];
+        const double si = s * packed[96 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[872 + j];
       }
     }
     }
@@ -4655,8 +4837,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 1; ++i) {
-        const double si = s * t[384 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[9056 + j];
+        const double si = s * packed[68 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[836 + j];
       }
     }
     }
@@ -4668,8 +4850,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 1; ++i) {
-        const double si = s * t[304 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[9056 + j];
+        const double si = s * packed[52 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[836 + j];
       }
     }
     }
@@ -4681,8 +4863,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 1; ++i) {
-        const double si = s * t[384 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[9104 + j];
+        const double si = s * packed[68 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[848 + j];
       }
     }
     }
@@ -4694,8 +4876,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 1; ++i) {
-        const double si = s * t[304 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[9104 + j];
+        const double si = s * packed[52 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[848 + j];
       }
     }
     }
@@ -4743,8 +4925,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 1; i < 2; ++i) {
-        const double si = s * t[400 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[8800 + j];
+        const double si = s * packed[72 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[812 + j];
       }
     }
     }
@@ -4756,8 +4938,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 1; i < 2; ++i) {
-        const double si = s * t[608 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[8800 + j];
+        const double si = s * packed[96 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[812 + j];
       }
     }
     }
@@ -4769,8 +4951,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 3; ++i) {
-        const double si = s * t[368 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[8832 + j];
+        const double si = s * packed[64 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[824 + j];
       }
     }
     }
@@ -4782,8 +4964,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 3; ++i) {
-        const double si = s * t[624 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[8832 + j];
+        const double si = s * packed[100 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[824 + j];
       }
     }
     }
@@ -4838,8 +5020,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 1; i < 2; ++i) {
-        const double si = s * t[400 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[8640 + j];
+        const double si = s * packed[72 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[800 + j];
       }
     }
     }
@@ -4851,8 +5033,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 1; i < 2; ++i) {
-        const double si = s * t[608 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[8640 + j];
+        const double si = s * packed[96 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[800 + j];
       }
     }
     }
@@ -4905,8 +5087,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 1; i < 2; ++i) {
-        const double si = s * t[400 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[8464 + j];
+        const double si = s * packed[72 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[788 + j];
       }
     }
     }
@@ -4918,8 +5100,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 1; i < 2; ++i) {
-        const double si = s * t[608 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[8464 + j];
+        const double si = s * packed[96 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[788 + j];
       }
     }
     }
@@ -4956,8 +5138,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 1; i < 2; ++i) {
-        const double si = s * t[400 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[8208 + j];
+        const double si = s * packed[72 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[776 + j];
       }
     }
     }
@@ -4969,8 +5151,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 1; i < 2; ++i) {
-        const double si = s * t[608 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[8208 + j];
+        const double si = s * packed[96 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[776 + j];
       }
     }
     }
@@ -5011,8 +5193,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 1; ++i) {
-        const double si = s * t[7792 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[8160 + j];
+        const double si = s * packed[732 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[772 + j];
       }
     }
     }
@@ -5024,8 +5206,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 1; ++i) {
-        const double si = s * t[7840 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[8160 + j];
+        const double si = s * packed[736 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[772 + j];
       }
     }
     }
@@ -5047,8 +5229,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 1; i < 2; ++i) {
-        const double si = s * t[400 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[8048 + j];
+        const double si = s * packed[72 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[760 + j];
       }
     }
     }
@@ -5060,8 +5242,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 1; i < 2; ++i) {
-        const double si = s * t[608 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[8048 + j];
+        const double si = s * packed[96 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[760 + j];
       }
     }
     }
@@ -5085,8 +5267,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 1; ++i) {
-        const double si = s * t[384 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[7872 + j];
+        const double si = s * packed[68 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[744 + j];
       }
     }
     }
@@ -5098,8 +5280,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 1; ++i) {
-        const double si = s * t[304 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[7872 + j];
+        const double si = s * packed[52 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[744 + j];
       }
     }
     }
@@ -5142,8 +5324,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = 0.5 * az * d.aa;
     if (s != 0.0) {
       for (int i = 2; i < 3; ++i) {
-        const double si = s * t[832 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[832 + j];
+        const double si = s * packed[120 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[120 + j];
       }
     }
     }
@@ -5156,8 +5338,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = 0.5 * az * d.aa;
     if (s != 0.0) {
       for (int i = 0; i < 1; ++i) {
-        const double si = s * t[848 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[848 + j];
+        const double si = s * packed[124 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[124 + j];
       }
     }
     }
@@ -5170,8 +5352,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = 0.5 * az * d.aa;
     if (s != 0.0) {
       for (int i = 1; i < 2; ++i) {
-        const double si = s * t[864 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[864 + j];
+        const double si = s * packed[128 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[128 + j];
       }
     }
     }
@@ -5184,8 +5366,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = 0.5 * az * d.aa;
     if (s != 0.0) {
       for (int i = 2; i < 3; ++i) {
-        const double si = s * t[832 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[832 + j];
+        const double si = s * packed[120 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[120 + j];
       }
     }
     }
@@ -5198,8 +5380,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = 0.5 * az * d.aa;
     if (s != 0.0) {
       for (int i = 0; i < 1; ++i) {
-        const double si = s * t[848 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[848 + j];
+        const double si = s * packed[124 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[124 + j];
       }
     }
     }
@@ -5212,8 +5394,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = 0.5 * az * d.aa;
     if (s != 0.0) {
       for (int i = 1; i < 2; ++i) {
-        const double si = s * t[864 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[864 + j];
+        const double si = s * packed[128 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[128 + j];
       }
     }
     }
@@ -5246,8 +5428,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 11; ++i) {
-        const double si = s * t[7456 + i];
-        for (int j = 8; j < 12; ++j) half[i * 16 + j] += si * t[656 + j];
+        const double si = s * packed[696 + i];
+        for (int j = 8; j < 12; ++j) half[i * 16 + j] += si * packed[100 + j];
       }
     }
     }
@@ -5259,8 +5441,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 9; ++i) {
-        const double si = s * t[4448 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[7536 + j];
+        const double si = s * packed[424 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[708 + j];
       }
     }
     }
@@ -5272,8 +5454,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 11; ++i) {
-        const double si = s * t[4224 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[7536 + j];
+        const double si = s * packed[364 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[708 + j];
       }
     }
     }
@@ -5285,8 +5467,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 11; ++i) {
-        const double si = s * t[7568 + i];
-        for (int j = 8; j < 12; ++j) half[i * 16 + j] += si * t[656 + j];
+        const double si = s * packed[720 + i];
+        for (int j = 8; j < 12; ++j) half[i * 16 + j] += si * packed[100 + j];
       }
     }
     }
@@ -5298,8 +5480,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 9; ++i) {
-        const double si = s * t[5376 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[7568 + j];
+        const double si = s * packed[448 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[720 + j];
       }
     }
     }
@@ -5311,8 +5493,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 11; ++i) {
-        const double si = s * t[4224 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[7568 + j];
+        const double si = s * packed[364 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[720 + j];
       }
     }
     }
@@ -5374,8 +5556,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 11; ++i) {
-        const double si = s * t[7040 + i];
-        for (int j = 8; j < 12; ++j) half[i * 16 + j] += si * t[80 + j];
+        const double si = s * packed[648 + i];
+        for (int j = 8; j < 12; ++j) half[i * 16 + j] += si * packed[-4 + j];
       }
     }
     }
@@ -5387,8 +5569,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 1; i < 2; ++i) {
-        const double si = s * t[400 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[7136 + j];
+        const double si = s * packed[72 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[660 + j];
       }
     }
     }
@@ -5400,8 +5582,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 1; i < 2; ++i) {
-        const double si = s * t[608 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[7136 + j];
+        const double si = s * packed[96 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[660 + j];
       }
     }
     }
@@ -5413,8 +5595,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 9; ++i) {
-        const double si = s * t[2800 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[7152 + j];
+        const double si = s * packed[268 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[672 + j];
       }
     }
     }
@@ -5426,8 +5608,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 10; ++i) {
-        const double si = s * t[2928 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[7152 + j];
+        const double si = s * packed[304 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[672 + j];
       }
     }
     }
@@ -5439,8 +5621,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 11; ++i) {
-        const double si = s * t[7184 + i];
-        for (int j = 8; j < 12; ++j) half[i * 16 + j] += si * t[80 + j];
+        const double si = s * packed[684 + i];
+        for (int j = 8; j < 12; ++j) half[i * 16 + j] += si * packed[-4 + j];
       }
     }
     }
@@ -5452,8 +5634,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 9; ++i) {
-        const double si = s * t[4256 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[7184 + j];
+        const double si = s * packed[376 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[684 + j];
       }
     }
     }
@@ -5465,8 +5647,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 10; ++i) {
-        const double si = s * t[2928 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[7184 + j];
+        const double si = s * packed[304 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[684 + j];
       }
     }
     }
@@ -5478,8 +5660,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 1; i < 2; ++i) {
-        const double si = s * t[400 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[7184 + j];
+        const double si = s * packed[72 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[684 + j];
       }
     }
     }
@@ -5491,8 +5673,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 1; i < 2; ++i) {
-        const double si = s * t[608 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[7184 + j];
+        const double si = s * packed[96 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[684 + j];
       }
     }
     }
@@ -5544,8 +5726,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 11; ++i) {
-        const double si = s * t[6656 + i];
-        for (int j = 4; j < 8; ++j) half[i * 16 + j] += si * t[640 + j];
+        const double si = s * packed[564 + i];
+        for (int j = 4; j < 8; ++j) half[i * 16 + j] += si * packed[100 + j];
       }
     }
     }
@@ -5557,8 +5739,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 1; ++i) {
-        const double si = s * t[384 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[6720 + j];
+        const double si = s * packed[68 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[576 + j];
       }
     }
     }
@@ -5570,8 +5752,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 1; ++i) {
-        const double si = s * t[304 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[6720 + j];
+        const double si = s * packed[52 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[576 + j];
       }
     }
     }
@@ -5583,8 +5765,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 3; i < 9; ++i) {
-        const double si = s * t[1424 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[6736 + j];
+        const double si = s * packed[176 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[588 + j];
       }
     }
     }
@@ -5596,8 +5778,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 7; ++i) {
-        const double si = s * t[2912 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[6736 + j];
+        const double si = s * packed[296 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[588 + j];
       }
     }
     }
@@ -5609,8 +5791,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 11; ++i) {
-        const double si = s * t[6752 + i];
-        for (int j = 4; j < 8; ++j) half[i * 16 + j] += si * t[640 + j];
+        const double si = s * packed[600 + i];
+        for (int j = 4; j < 8; ++j) half[i * 16 + j] += si * packed[100 + j];
       }
     }
     }
@@ -5622,8 +5804,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 9; ++i) {
-        const double si = s * t[5376 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[6800 + j];
+        const double si = s * packed[448 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[612 + j];
       }
     }
     }
@@ -5635,8 +5817,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 9; ++i) {
-        const double si = s * t[4448 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[6800 + j];
+        const double si = s * packed[424 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[612 + j];
       }
     }
     }
@@ -5648,8 +5830,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 9; ++i) {
-        const double si = s * t[4256 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[6816 + j];
+        const double si = s * packed[376 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[624 + j];
       }
     }
     }
@@ -5661,8 +5843,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 9; ++i) {
-        const double si = s * t[2800 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[6816 + j];
+        const double si = s * packed[268 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[624 + j];
       }
     }
     }
@@ -5674,8 +5856,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 3; i < 9; ++i) {
-        const double si = s * t[1424 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[6832 + j];
+        const double si = s * packed[176 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[636 + j];
       }
     }
     }
@@ -5687,8 +5869,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 7; ++i) {
-        const double si = s * t[2160 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[6832 + j];
+        const double si = s * packed[244 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[636 + j];
       }
     }
     }
@@ -5748,8 +5930,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 3; ++i) {
-        const double si = s * t[368 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[6432 + j];
+        const double si = s * packed[64 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[528 + j];
       }
     }
     }
@@ -5761,8 +5943,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 3; ++i) {
-        const double si = s * t[624 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[6432 + j];
+        const double si = s * packed[100 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[528 + j];
       }
     }
     }
@@ -5774,8 +5956,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 7; ++i) {
-        const double si = s * t[2160 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[6464 + j];
+        const double si = s * packed[244 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[540 + j];
       }
     }
     }
@@ -5787,8 +5969,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 7; ++i) {
-        const double si = s * t[2912 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[6464 + j];
+        const double si = s * packed[296 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[540 + j];
       }
     }
     }
@@ -5800,8 +5982,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 1; ++i) {
-        const double si = s * t[384 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[6464 + j];
+        const double si = s * packed[68 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[540 + j];
       }
     }
     }
@@ -5813,8 +5995,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 1; ++i) {
-        const double si = s * t[304 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[6464 + j];
+        const double si = s * packed[52 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[540 + j];
       }
     }
     }
@@ -5826,8 +6008,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 3; ++i) {
-        const double si = s * t[368 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[6496 + j];
+        const double si = s * packed[64 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[552 + j];
       }
     }
     }
@@ -5839,8 +6021,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 3; ++i) {
-        const double si = s * t[624 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[6496 + j];
+        const double si = s * packed[100 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[552 + j];
       }
     }
     }
@@ -5880,8 +6062,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 3; i < 9; ++i) {
-        const double si = s * t[1120 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[6256 + j];
+        const double si = s * packed[136 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[492 + j];
       }
     }
     }
@@ -5893,8 +6075,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 3; i < 7; ++i) {
-        const double si = s * t[1136 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[6256 + j];
+        const double si = s * packed[148 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[492 + j];
       }
     }
     }
@@ -5906,8 +6088,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 3; i < 7; ++i) {
-        const double si = s * t[1456 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[6272 + j];
+        const double si = s * packed[192 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[504 + j];
       }
     }
     }
@@ -5919,8 +6101,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 3; i < 7; ++i) {
-        const double si = s * t[1136 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[6272 + j];
+        const double si = s * packed[148 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[504 + j];
       }
     }
     }
@@ -5932,8 +6114,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 3; i < 9; ++i) {
-        const double si = s * t[1120 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[6288 + j];
+        const double si = s * packed[136 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[516 + j];
       }
     }
     }
@@ -5945,8 +6127,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 3; i < 7; ++i) {
-        const double si = s * t[1456 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[6288 + j];
+        const double si = s * packed[192 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[516 + j];
       }
     }
     }
@@ -6003,8 +6185,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 9; ++i) {
-        const double si = s * t[5376 + i];
-        for (int j = 8; j < 12; ++j) half[i * 16 + j] += si * t[656 + j];
+        const double si = s * packed[448 + i];
+        for (int j = 8; j < 12; ++j) half[i * 16 + j] += si * packed[100 + j];
       }
     }
     }
@@ -6016,8 +6198,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 9; ++i) {
-        const double si = s * t[5376 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[4400 + j];
+        const double si = s * packed[448 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[400 + j];
       }
     }
     }
@@ -6029,8 +6211,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 9; ++i) {
-        const double si = s * t[4448 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[5392 + j];
+        const double si = s * packed[424 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[460 + j];
       }
     }
     }
@@ -6042,8 +6224,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 11; ++i) {
-        const double si = s * t[4224 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[5392 + j];
+        const double si = s * packed[364 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[460 + j];
       }
     }
     }
@@ -6055,8 +6237,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 9; ++i) {
-        const double si = s * t[5376 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[5680 + j];
+        const double si = s * packed[448 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[472 + j];
       }
     }
     }
@@ -6068,8 +6250,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 11; ++i) {
-        const double si = s * t[4224 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[5680 + j];
+        const double si = s * packed[364 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[472 + j];
       }
     }
     }
@@ -6269,8 +6451,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 3; i < 9; ++i) {
-        const double si = s * t[1120 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[4608 + j];
+        const double si = s * packed[136 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[436 + j];
       }
     }
     }
@@ -6282,8 +6464,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 3; i < 7; ++i) {
-        const double si = s * t[1456 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[4608 + j];
+        const double si = s * packed[192 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[436 + j];
       }
     }
     }
@@ -6295,8 +6477,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[4608 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[4608 + j];
+        const double si = s * packed[436 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[436 + j];
       }
     }
     }
@@ -6308,8 +6490,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[4608 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[4608 + j];
+        const double si = s * packed[436 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[436 + j];
       }
     }
     }
@@ -6321,8 +6503,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[4608 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[1552 + j];
+        const double si = s * packed[436 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[200 + j];
       }
     }
     }
@@ -6334,8 +6516,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[4608 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[2864 + j];
+        const double si = s * packed[436 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[288 + j];
       }
     }
     }
@@ -6347,8 +6529,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[4608 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[2528 + j];
+        const double si = s * packed[436 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[264 + j];
       }
     }
     }
@@ -6360,8 +6542,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[4608 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[2880 + j];
+        const double si = s * packed[436 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[292 + j];
       }
     }
     }
@@ -6373,8 +6555,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[4608 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[2448 + j];
+        const double si = s * packed[436 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[260 + j];
       }
     }
     }
@@ -6386,8 +6568,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 3; i < 9; ++i) {
-        const double si = s * t[1120 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[4624 + j];
+        const double si = s * packed[136 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[440 + j];
       }
     }
     }
@@ -6399,8 +6581,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 3; i < 7; ++i) {
-        const double si = s * t[1136 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[4624 + j];
+        const double si = s * packed[148 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[440 + j];
       }
     }
     }
@@ -6412,8 +6594,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[4624 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[4624 + j];
+        const double si = s * packed[440 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[440 + j];
       }
     }
     }
@@ -6425,8 +6607,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[4624 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[4608 + j];
+        const double si = s * packed[440 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[436 + j];
       }
     }
     }
@@ -6438,8 +6620,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[4624 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[4624 + j];
+        const double si = s * packed[440 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[440 + j];
       }
     }
     }
@@ -6451,8 +6633,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[4624 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[1600 + j];
+        const double si = s * packed[440 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[204 + j];
       }
     }
     }
@@ -6464,8 +6646,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[4624 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[2864 + j];
+        const double si = s * packed[440 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[288 + j];
       }
     }
     }
@@ -6477,8 +6659,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[4624 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[3408 + j];
+        const double si = s * packed[440 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[356 + j];
       }
     }
     }
@@ -6490,8 +6672,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[4624 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[2880 + j];
+        const double si = s * packed[440 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[292 + j];
       }
     }
     }
@@ -6503,8 +6685,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[4624 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[3424 + j];
+        const double si = s * packed[440 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[360 + j];
       }
     }
     }
@@ -6516,8 +6698,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 3; i < 7; ++i) {
-        const double si = s * t[1456 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[4672 + j];
+        const double si = s * packed[192 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[444 + j];
       }
     }
     }
@@ -6529,8 +6711,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 3; i < 7; ++i) {
-        const double si = s * t[1136 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[4672 + j];
+        const double si = s * packed[148 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[444 + j];
       }
     }
     }
@@ -6542,8 +6724,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 2; ++i) {
-        const double si = s * t[4672 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[4672 + j];
+        const double si = s * packed[444 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[444 + j];
       }
     }
     }
@@ -6555,8 +6737,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 2; ++i) {
-        const double si = s * t[4672 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[4608 + j];
+        const double si = s * packed[444 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[436 + j];
       }
     }
     }
@@ -6568,8 +6750,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 2; ++i) {
-        const double si = s * t[4672 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[4624 + j];
+        const double si = s * packed[444 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[440 + j];
       }
     }
     }
@@ -6581,8 +6763,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 2; ++i) {
-        const double si = s * t[4672 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[4672 + j];
+        const double si = s * packed[444 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[444 + j];
       }
     }
     }
@@ -6594,8 +6776,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 2; ++i) {
-        const double si = s * t[4672 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[1552 + j];
+        const double si = s * packed[444 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[200 + j];
       }
     }
     }
@@ -6607,8 +6789,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 2; ++i) {
-        const double si = s * t[4672 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[1600 + j];
+        const double si = s * packed[444 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[204 + j];
       }
     }
     }
@@ -6620,8 +6802,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 2; ++i) {
-        const double si = s * t[4672 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[2528 + j];
+        const double si = s * packed[444 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[264 + j];
       }
     }
     }
@@ -6633,8 +6815,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 2; ++i) {
-        const double si = s * t[4672 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[3408 + j];
+        const double si = s * packed[444 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[356 + j];
       }
     }
     }
@@ -6646,8 +6828,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 2; ++i) {
-        const double si = s * t[4672 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[2448 + j];
+        const double si = s * packed[444 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[260 + j];
       }
     }
     }
@@ -6659,8 +6841,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 2; ++i) {
-        const double si = s * t[4672 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[3424 + j];
+        const double si = s * packed[444 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[360 + j];
       }
     }
     }
@@ -6690,8 +6872,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 9; ++i) {
-        const double si = s * t[2800 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[4368 + j];
+        const double si = s * packed[268 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[388 + j];
       }
     }
     }
@@ -6703,8 +6885,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 10; ++i) {
-        const double si = s * t[2928 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[4368 + j];
+        const double si = s * packed[304 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[388 + j];
       }
     }
     }
@@ -6716,8 +6898,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 1; i < 2; ++i) {
-        const double si = s * t[400 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[4432 + j];
+        const double si = s * packed[72 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[412 + j];
       }
     }
     }
@@ -6729,8 +6911,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 1; i < 2; ++i) {
-        const double si = s * t[608 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[4432 + j];
+        const double si = s * packed[96 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[412 + j];
       }
     }
     }
@@ -6742,8 +6924,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 9; ++i) {
-        const double si = s * t[4448 + i];
-        for (int j = 8; j < 12; ++j) half[i * 16 + j] += si * t[656 + j];
+        const double si = s * packed[424 + i];
+        for (int j = 8; j < 12; ++j) half[i * 16 + j] += si * packed[100 + j];
       }
     }
     }
@@ -6755,8 +6937,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 9; ++i) {
-        const double si = s * t[4448 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[4400 + j];
+        const double si = s * packed[424 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[400 + j];
       }
     }
     }
@@ -6799,8 +6981,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 9; ++i) {
-        const double si = s * t[4256 + i];
-        for (int j = 8; j < 12; ++j) half[i * 16 + j] += si * t[80 + j];
+        const double si = s * packed[376 + i];
+        for (int j = 8; j < 12; ++j) half[i * 16 + j] += si * packed[-4 + j];
       }
     }
     }
@@ -6812,8 +6994,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 9; ++i) {
-        const double si = s * t[4256 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[3376 + j];
+        const double si = s * packed[376 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[336 + j];
       }
     }
     }
@@ -6825,8 +7007,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 9; ++i) {
-        const double si = s * t[4256 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[3216 + j];
+        const double si = s * packed[376 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[316 + j];
       }
     }
     }
@@ -6838,8 +7020,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 1; i < 2; ++i) {
-        const double si = s * t[400 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[4256 + j];
+        const double si = s * packed[72 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[376 + j];
       }
     }
     }
@@ -6851,8 +7033,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 1; i < 2; ++i) {
-        const double si = s * t[608 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[4256 + j];
+        const double si = s * packed[96 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[376 + j];
       }
     }
     }
@@ -7004,8 +7186,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 9; ++i) {
-        const double si = s * t[2800 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[3216 + j];
+        const double si = s * packed[268 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[316 + j];
       }
     }
     }
@@ -7017,8 +7199,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 3; i < 9; ++i) {
-        const double si = s * t[1424 + i];
-        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * t[3264 + j];
+        const double si = s * packed[176 + i];
+        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * packed[328 + j];
       }
     }
     }
@@ -7030,8 +7212,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 7; ++i) {
-        const double si = s * t[2160 + i];
-        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * t[3264 + j];
+        const double si = s * packed[244 + i];
+        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * packed[328 + j];
       }
     }
     }
@@ -7043,8 +7225,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 10; ++i) {
-        const double si = s * t[2928 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[3376 + j];
+        const double si = s * packed[304 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[336 + j];
       }
     }
     }
@@ -7056,8 +7238,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 1; ++i) {
-        const double si = s * t[384 + i];
-        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * t[3392 + j];
+        const double si = s * packed[68 + i];
+        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * packed[348 + j];
       }
     }
     }
@@ -7069,8 +7251,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 1; ++i) {
-        const double si = s * t[304 + i];
-        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * t[3392 + j];
+        const double si = s * packed[52 + i];
+        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * packed[348 + j];
       }
     }
     }
@@ -7082,8 +7264,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[3408 + i];
-        for (int j = 8; j < 12; ++j) half[i * 16 + j] += si * t[80 + j];
+        const double si = s * packed[356 + i];
+        for (int j = 8; j < 12; ++j) half[i * 16 + j] += si * packed[-4 + j];
       }
     }
     }
@@ -7095,8 +7277,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[3408 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[1600 + j];
+        const double si = s * packed[356 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[204 + j];
       }
     }
     }
@@ -7108,8 +7290,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[3408 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[3408 + j];
+        const double si = s * packed[356 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[356 + j];
       }
     }
     }
@@ -7121,8 +7303,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[3424 + i];
-        for (int j = 8; j < 12; ++j) half[i * 16 + j] += si * t[64 + j];
+        const double si = s * packed[360 + i];
+        for (int j = 8; j < 12; ++j) half[i * 16 + j] += si * packed[-8 + j];
       }
     }
     }
@@ -7134,8 +7316,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[3424 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[1600 + j];
+        const double si = s * packed[360 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[204 + j];
       }
     }
     }
@@ -7147,8 +7329,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[3424 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[3408 + j];
+        const double si = s * packed[360 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[356 + j];
       }
     }
     }
@@ -7160,8 +7342,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[3424 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[3424 + j];
+        const double si = s * packed[360 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[360 + j];
       }
     }
     }
@@ -7221,8 +7403,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 9; ++i) {
-        const double si = s * t[2800 + i];
-        for (int j = 8; j < 12; ++j) half[i * 16 + j] += si * t[80 + j];
+        const double si = s * packed[268 + i];
+        for (int j = 8; j < 12; ++j) half[i * 16 + j] += si * packed[-4 + j];
       }
     }
     }
@@ -7234,8 +7416,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 1; i < 2; ++i) {
-        const double si = s * t[400 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[2800 + j];
+        const double si = s * packed[72 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[268 + j];
       }
     }
     }
@@ -7247,8 +7429,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 1; i < 2; ++i) {
-        const double si = s * t[608 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[2800 + j];
+        const double si = s * packed[96 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[268 + j];
       }
     }
     }
@@ -7260,8 +7442,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 3; ++i) {
-        const double si = s * t[368 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[2832 + j];
+        const double si = s * packed[64 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[280 + j];
       }
     }
     }
@@ -7273,8 +7455,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 3; ++i) {
-        const double si = s * t[624 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[2832 + j];
+        const double si = s * packed[100 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[280 + j];
       }
     }
     }
@@ -7286,8 +7468,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 3; ++i) {
-        const double si = s * t[368 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[2848 + j];
+        const double si = s * packed[64 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[284 + j];
       }
     }
     }
@@ -7299,8 +7481,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 3; ++i) {
-        const double si = s * t[624 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[2848 + j];
+        const double si = s * packed[100 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[284 + j];
       }
     }
     }
@@ -7312,8 +7494,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 2; ++i) {
-        const double si = s * t[2864 + i];
-        for (int j = 8; j < 12; ++j) half[i * 16 + j] += si * t[80 + j];
+        const double si = s * packed[288 + i];
+        for (int j = 8; j < 12; ++j) half[i * 16 + j] += si * packed[-4 + j];
       }
     }
     }
@@ -7325,8 +7507,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 2; ++i) {
-        const double si = s * t[2864 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[2864 + j];
+        const double si = s * packed[288 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[288 + j];
       }
     }
     }
@@ -7338,8 +7520,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 2; ++i) {
-        const double si = s * t[2880 + i];
-        for (int j = 8; j < 12; ++j) half[i * 16 + j] += si * t[64 + j];
+        const double si = s * packed[292 + i];
+        for (int j = 8; j < 12; ++j) half[i * 16 + j] += si * packed[-8 + j];
       }
     }
     }
@@ -7351,8 +7533,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 2; ++i) {
-        const double si = s * t[2880 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[2864 + j];
+        const double si = s * packed[292 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[288 + j];
       }
     }
     }
@@ -7364,8 +7546,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 2; ++i) {
-        const double si = s * t[2880 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[2880 + j];
+        const double si = s * packed[292 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[292 + j];
       }
     }
     }
@@ -7377,8 +7559,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 7; ++i) {
-        const double si = s * t[2912 + i];
-        for (int j = 4; j < 8; ++j) half[i * 16 + j] += si * t[640 + j];
+        const double si = s * packed[296 + i];
+        for (int j = 4; j < 8; ++j) half[i * 16 + j] += si * packed[100 + j];
       }
     }
     }
@@ -7390,8 +7572,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 7; ++i) {
-        const double si = s * t[2912 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[1920 + j];
+        const double si = s * packed[296 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[216 + j];
       }
     }
     }
@@ -7403,8 +7585,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 7; ++i) {
-        const double si = s * t[2912 + i];
-        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * t[2208 + j];
+        const double si = s * packed[296 + i];
+        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * packed[252 + j];
       }
     }
     }
@@ -7492,8 +7674,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[2528 + i];
-        for (int j = 8; j < 12; ++j) half[i * 16 + j] += si * t[80 + j];
+        const double si = s * packed[264 + i];
+        for (int j = 8; j < 12; ++j) half[i * 16 + j] += si * packed[-4 + j];
       }
     }
     }
@@ -7505,8 +7687,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[2528 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[1552 + j];
+        const double si = s * packed[264 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[200 + j];
       }
     }
     }
@@ -7518,8 +7700,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[2528 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[2528 + j];
+        const double si = s * packed[264 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[264 + j];
       }
     }
     }
@@ -7531,8 +7713,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[2448 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[2528 + j];
+        const double si = s * packed[260 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[264 + j];
       }
     }
     }
@@ -7544,8 +7726,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 3; ++i) {
-        const double si = s * t[368 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[2128 + j];
+        const double si = s * packed[64 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[236 + j];
       }
     }
     }
@@ -7557,8 +7739,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 3; ++i) {
-        const double si = s * t[624 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[2128 + j];
+        const double si = s * packed[100 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[236 + j];
       }
     }
     }
@@ -7570,8 +7752,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[2448 + i];
-        for (int j = 8; j < 12; ++j) half[i * 16 + j] += si * t[64 + j];
+        const double si = s * packed[260 + i];
+        for (int j = 8; j < 12; ++j) half[i * 16 + j] += si * packed[-8 + j];
       }
     }
     }
@@ -7583,8 +7765,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[2448 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[1552 + j];
+        const double si = s * packed[260 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[200 + j];
       }
     }
     }
@@ -7596,8 +7778,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[2448 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[2448 + j];
+        const double si = s * packed[260 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[260 + j];
       }
     }
     }
@@ -7609,8 +7791,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 3; ++i) {
-        const double si = s * t[368 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[2144 + j];
+        const double si = s * packed[64 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[240 + j];
       }
     }
     }
@@ -7622,8 +7804,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 3; ++i) {
-        const double si = s * t[624 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[2144 + j];
+        const double si = s * packed[100 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[240 + j];
       }
     }
     }
@@ -7635,8 +7817,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 7; ++i) {
-        const double si = s * t[2160 + i];
-        for (int j = 4; j < 8; ++j) half[i * 16 + j] += si * t[640 + j];
+        const double si = s * packed[244 + i];
+        for (int j = 4; j < 8; ++j) half[i * 16 + j] += si * packed[100 + j];
       }
     }
     }
@@ -7648,8 +7830,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 7; ++i) {
-        const double si = s * t[2160 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[1920 + j];
+        const double si = s * packed[244 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[216 + j];
       }
     }
     }
@@ -7661,8 +7843,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 1; ++i) {
-        const double si = s * t[384 + i];
-        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * t[2160 + j];
+        const double si = s * packed[68 + i];
+        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * packed[244 + j];
       }
     }
     }
@@ -7674,8 +7856,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 1; ++i) {
-        const double si = s * t[304 + i];
-        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * t[2160 + j];
+        const double si = s * packed[52 + i];
+        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * packed[244 + j];
       }
     }
     }
@@ -7687,8 +7869,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 3; i < 9; ++i) {
-        const double si = s * t[1424 + i];
-        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * t[2208 + j];
+        const double si = s * packed[176 + i];
+        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * packed[252 + j];
       }
     }
     }
@@ -7754,8 +7936,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 3; i < 9; ++i) {
-        const double si = s * t[1120 + i];
-        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * t[1888 + j];
+        const double si = s * packed[136 + i];
+        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * packed[208 + j];
       }
     }
     }
@@ -7767,8 +7949,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 3; i < 7; ++i) {
-        const double si = s * t[1136 + i];
-        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * t[1888 + j];
+        const double si = s * packed[148 + i];
+        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * packed[208 + j];
       }
     }
     }
@@ -7780,8 +7962,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 1; ++i) {
-        const double si = s * t[384 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[1968 + j];
+        const double si = s * packed[68 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[228 + j];
       }
     }
     }
@@ -7793,8 +7975,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 1; ++i) {
-        const double si = s * t[304 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[1968 + j];
+        const double si = s * packed[52 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[228 + j];
       }
     }
     }
@@ -7806,8 +7988,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 1; ++i) {
-        const double si = s * t[384 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[1984 + j];
+        const double si = s * packed[68 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[232 + j];
       }
     }
     }
@@ -7819,8 +8001,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 1; ++i) {
-        const double si = s * t[304 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[1984 + j];
+        const double si = s * packed[52 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[232 + j];
       }
     }
     }
@@ -7886,8 +8068,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 1; ++i) {
-        const double si = s * t[384 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[1424 + j];
+        const double si = s * packed[68 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[176 + j];
       }
     }
     }
@@ -7899,8 +8081,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 1; ++i) {
-        const double si = s * t[304 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[1424 + j];
+        const double si = s * packed[52 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[176 + j];
       }
     }
     }
@@ -7912,8 +8094,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 3; ++i) {
-        const double si = s * t[368 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[1440 + j];
+        const double si = s * packed[64 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[188 + j];
       }
     }
     }
@@ -7925,8 +8107,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 3; ++i) {
-        const double si = s * t[624 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[1440 + j];
+        const double si = s * packed[100 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[188 + j];
       }
     }
     }
@@ -7938,8 +8120,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[1600 + i];
-        for (int j = 4; j < 8; ++j) half[i * 16 + j] += si * t[96 + j];
+        const double si = s * packed[204 + i];
+        for (int j = 4; j < 8; ++j) half[i * 16 + j] += si * packed[4 + j];
       }
     }
     }
@@ -7951,8 +8133,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[1600 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[1600 + j];
+        const double si = s * packed[204 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[204 + j];
       }
     }
     }
@@ -7964,8 +8146,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 3; ++i) {
-        const double si = s * t[368 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[1440 + j];
+        const double si = s * packed[64 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[188 + j];
       }
     }
     }
@@ -7977,8 +8159,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[1552 + i];
-        for (int j = 4; j < 8; ++j) half[i * 16 + j] += si * t[96 + j];
+        const double si = s * packed[200 + i];
+        for (int j = 4; j < 8; ++j) half[i * 16 + j] += si * packed[4 + j];
       }
     }
     }
@@ -7990,8 +8172,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 3; ++i) {
-        const double si = s * t[1552 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[1552 + j];
+        const double si = s * packed[200 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[200 + j];
       }
     }
     }
@@ -8003,8 +8185,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 3; ++i) {
-        const double si = s * t[624 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[1440 + j];
+        const double si = s * packed[100 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[188 + j];
       }
     }
     }
@@ -8016,8 +8198,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 3; i < 7; ++i) {
-        const double si = s * t[1456 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[1232 + j];
+        const double si = s * packed[192 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[164 + j];
       }
     }
     }
@@ -8029,8 +8211,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 3; i < 7; ++i) {
-        const double si = s * t[1456 + i];
-        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * t[1184 + j];
+        const double si = s * packed[192 + i];
+        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * packed[156 + j];
       }
     }
     }
@@ -8042,8 +8224,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 3; ++i) {
-        const double si = s * t[368 + i];
-        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * t[1456 + j];
+        const double si = s * packed[64 + i];
+        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * packed[192 + j];
       }
     }
     }
@@ -8055,8 +8237,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 3; ++i) {
-        const double si = s * t[624 + i];
-        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * t[1456 + j];
+        const double si = s * packed[100 + i];
+        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * packed[192 + j];
       }
     }
     }
@@ -8068,8 +8250,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 8; i < 9; ++i) {
-        const double si = s * t[112 + i];
-        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * t[1456 + j];
+        const double si = s * packed[4 + i];
+        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * packed[192 + j];
       }
     }
     }
@@ -8101,8 +8283,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 3; ++i) {
-        const double si = s * t[368 + i];
-        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * t[1136 + j];
+        const double si = s * packed[64 + i];
+        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * packed[148 + j];
       }
     }
     }
@@ -8114,8 +8296,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 2; i < 3; ++i) {
-        const double si = s * t[624 + i];
-        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * t[1136 + j];
+        const double si = s * packed[100 + i];
+        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * packed[148 + j];
       }
     }
     }
@@ -8127,8 +8309,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 8; i < 9; ++i) {
-        const double si = s * t[112 + i];
-        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * t[1136 + j];
+        const double si = s * packed[4 + i];
+        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * packed[148 + j];
       }
     }
     }
@@ -8140,8 +8322,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 3; i < 9; ++i) {
-        const double si = s * t[1120 + i];
-        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * t[1184 + j];
+        const double si = s * packed[136 + i];
+        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * packed[156 + j];
       }
     }
     }
@@ -8153,8 +8335,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 3; i < 7; ++i) {
-        const double si = s * t[1136 + i];
-        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * t[1232 + j];
+        const double si = s * packed[148 + i];
+        for (int j = 0; j < 12; ++j) half[i * 16 + j] += si * packed[164 + j];
       }
     }
     }
@@ -8208,8 +8390,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 1; ++i) {
-        const double si = s * t[384 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[1008 + j];
+        const double si = s * packed[68 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[132 + j];
       }
     }
     }
@@ -8221,8 +8403,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 1; ++i) {
-        const double si = s * t[304 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[1008 + j];
+        const double si = s * packed[52 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[132 + j];
       }
     }
     }
@@ -8234,8 +8416,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 1; ++i) {
-        const double si = s * t[384 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[1008 + j];
+        const double si = s * packed[68 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[132 + j];
       }
     }
     }
@@ -8247,8 +8429,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 1; ++i) {
-        const double si = s * t[304 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[1008 + j];
+        const double si = s * packed[52 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[132 + j];
       }
     }
     }
@@ -8278,8 +8460,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 1; ++i) {
-        const double si = s * t[384 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[688 + j];
+        const double si = s * packed[68 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[112 + j];
       }
     }
     }
@@ -8291,8 +8473,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 1; ++i) {
-        const double si = s * t[304 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[688 + j];
+        const double si = s * packed[52 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[112 + j];
       }
     }
     }
@@ -8304,8 +8486,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 1; ++i) {
-        const double si = s * t[384 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[720 + j];
+        const double si = s * packed[68 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[116 + j];
       }
     }
     }
@@ -8317,8 +8499,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 0; i < 1; ++i) {
-        const double si = s * t[304 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[720 + j];
+        const double si = s * packed[52 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[116 + j];
       }
     }
     }
@@ -8384,8 +8566,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 5; i < 6; ++i) {
-        const double si = s * t[352 + i];
-        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * t[544 + j];
+        const double si = s * packed[56 + i];
+        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * packed[88 + j];
       }
     }
     }
@@ -8397,8 +8579,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 5; i < 6; ++i) {
-        const double si = s * t[272 + i];
-        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * t[544 + j];
+        const double si = s * packed[44 + i];
+        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * packed[88 + j];
       }
     }
     }
@@ -8410,8 +8592,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 3; i < 4; ++i) {
-        const double si = s * t[256 + i];
-        for (int j = 4; j < 8; ++j) half[i * 16 + j] += si * t[512 + j];
+        const double si = s * packed[44 + i];
+        for (int j = 4; j < 8; ++j) half[i * 16 + j] += si * packed[80 + j];
       }
     }
     }
@@ -8423,8 +8605,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 3; i < 4; ++i) {
-        const double si = s * t[336 + i];
-        for (int j = 4; j < 8; ++j) half[i * 16 + j] += si * t[512 + j];
+        const double si = s * packed[56 + i];
+        for (int j = 4; j < 8; ++j) half[i * 16 + j] += si * packed[80 + j];
       }
     }
     }
@@ -8436,8 +8618,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 4; i < 5; ++i) {
-        const double si = s * t[144 + i];
-        for (int j = 4; j < 8; ++j) half[i * 16 + j] += si * t[128 + j];
+        const double si = s * packed[16 + i];
+        for (int j = 4; j < 8; ++j) half[i * 16 + j] += si * packed[12 + j];
       }
     }
     }
@@ -8449,8 +8631,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 3; i < 4; ++i) {
-        const double si = s * t[256 + i];
-        for (int j = 4; j < 8; ++j) half[i * 16 + j] += si * t[144 + j];
+        const double si = s * packed[44 + i];
+        for (int j = 4; j < 8; ++j) half[i * 16 + j] += si * packed[16 + j];
       }
     }
     }
@@ -8462,8 +8644,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 5; i < 6; ++i) {
-        const double si = s * t[272 + i];
-        for (int j = 4; j < 8; ++j) half[i * 16 + j] += si * t[128 + j];
+        const double si = s * packed[44 + i];
+        for (int j = 4; j < 8; ++j) half[i * 16 + j] += si * packed[12 + j];
       }
     }
     }
@@ -8475,8 +8657,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 5; i < 6; ++i) {
-        const double si = s * t[352 + i];
-        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * t[432 + j];
+        const double si = s * packed[56 + i];
+        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * packed[76 + j];
       }
     }
     }
@@ -8488,8 +8670,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 5; i < 6; ++i) {
-        const double si = s * t[272 + i];
-        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * t[432 + j];
+        const double si = s * packed[44 + i];
+        for (int j = 0; j < 8; ++j) half[i * 16 + j] += si * packed[76 + j];
       }
     }
     }
@@ -8501,8 +8683,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 3; i < 4; ++i) {
-        const double si = s * t[336 + i];
-        for (int j = 4; j < 8; ++j) half[i * 16 + j] += si * t[144 + j];
+        const double si = s * packed[56 + i];
+        for (int j = 4; j < 8; ++j) half[i * 16 + j] += si * packed[16 + j];
       }
     }
     }
@@ -8514,8 +8696,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = az;
     if (s != 0.0) {
       for (int i = 5; i < 6; ++i) {
-        const double si = s * t[352 + i];
-        for (int j = 4; j < 8; ++j) half[i * 16 + j] += si * t[128 + j];
+        const double si = s * packed[56 + i];
+        for (int j = 4; j < 8; ++j) half[i * 16 + j] += si * packed[12 + j];
       }
     }
     }
@@ -8528,8 +8710,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = 0.5 * az * d.aa;
     if (s != 0.0) {
       for (int i = 1; i < 2; ++i) {
-        const double si = s * t[160 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[160 + j];
+        const double si = s * packed[24 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[24 + j];
       }
     }
     }
@@ -8542,8 +8724,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = 0.5 * az * d.aa;
     if (s != 0.0) {
       for (int i = 0; i < 1; ++i) {
-        const double si = s * t[176 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[176 + j];
+        const double si = s * packed[28 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[28 + j];
       }
     }
     }
@@ -8556,8 +8738,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = 0.5 * az * d.aa;
     if (s != 0.0) {
       for (int i = 2; i < 3; ++i) {
-        const double si = s * t[192 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[192 + j];
+        const double si = s * packed[32 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[32 + j];
       }
     }
     }
@@ -8570,8 +8752,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = 0.5 * az * d.aa;
     if (s != 0.0) {
       for (int i = 5; i < 6; ++i) {
-        const double si = s * t[208 + i];
-        for (int j = 4; j < 8; ++j) half[i * 16 + j] += si * t[208 + j];
+        const double si = s * packed[32 + i];
+        for (int j = 4; j < 8; ++j) half[i * 16 + j] += si * packed[32 + j];
       }
     }
     }
@@ -8584,8 +8766,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = 0.5 * az * d.aa;
     if (s != 0.0) {
       for (int i = 3; i < 4; ++i) {
-        const double si = s * t[224 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[224 + j];
+        const double si = s * packed[40 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[40 + j];
       }
     }
     }
@@ -8598,8 +8780,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = 0.5 * az * d.aa;
     if (s != 0.0) {
       for (int i = 1; i < 2; ++i) {
-        const double si = s * t[160 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[160 + j];
+        const double si = s * packed[24 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[24 + j];
       }
     }
     }
@@ -8612,8 +8794,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = 0.5 * az * d.aa;
     if (s != 0.0) {
       for (int i = 0; i < 1; ++i) {
-        const double si = s * t[176 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[176 + j];
+        const double si = s * packed[28 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[28 + j];
       }
     }
     }
@@ -8626,8 +8808,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = 0.5 * az * d.aa;
     if (s != 0.0) {
       for (int i = 2; i < 3; ++i) {
-        const double si = s * t[192 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[192 + j];
+        const double si = s * packed[32 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[32 + j];
       }
     }
     }
@@ -8640,8 +8822,8 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = 0.5 * az * d.aa;
     if (s != 0.0) {
       for (int i = 5; i < 6; ++i) {
-        const double si = s * t[208 + i];
-        for (int j = 4; j < 8; ++j) half[i * 16 + j] += si * t[208 + j];
+        const double si = s * packed[32 + i];
+        for (int j = 4; j < 8; ++j) half[i * 16 + j] += si * packed[32 + j];
       }
     }
     }
@@ -8654,15 +8836,15 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
     const double s = 0.5 * az * d.aa;
     if (s != 0.0) {
       for (int i = 3; i < 4; ++i) {
-        const double si = s * t[224 + i];
-        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * t[224 + j];
+        const double si = s * packed[40 + i];
+        for (int j = 0; j < 4; ++j) half[i * 16 + j] += si * packed[40 + j];
       }
     }
     }
   }
 }
 
-const dcol::ad::CompiledTapeRegistration registration({4904229796061476188ull, 16, 925, &forward, &hessian});
+const dcol::ad::CompiledTapeRegistration registration({4904229796061476188ull, 16, 925, 1384, &forward, &hessian});
 
 }  // namespace
 // clang-format on

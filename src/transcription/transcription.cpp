@@ -165,11 +165,12 @@ class Transcription::Impl {
  private:
   struct Instance {
     int function = -1;
-    int z = 0;     // offset into z_, z_const_
-    int out = 0;   // offset into out_
-    int jac = 0;   // offset into jac_
-    int hess = 0;  // offset into hess_store_
-    int map = 0;   // offset into map_ptr_ (num_inputs + 1 entries)
+    int z = 0;      // offset into z_, z_const_
+    int out = 0;    // offset into out_
+    int jac = 0;    // offset into jac_
+    int hess = 0;   // offset into hess_store_
+    int map = 0;    // offset into map_ptr_ (num_inputs + 1 entries)
+    int memo = -1;  // offset into memo_ when the function keeps one (VectorFunction::memo_size)
     std::string where;
     const ad::VectorFunction& fn(const Impl& impl) const { return impl.functions[function].fn; }
   };
@@ -294,7 +295,10 @@ class Transcription::Impl {
   std::vector<int> map_ptr_;
   std::vector<MapEntry> map_entries_;
   std::vector<double> hess_buffer_;
-  std::vector<double> hess_store_;      // mapped points' Hessians, offset = hess
+  std::vector<double> hess_store_;  // mapped points' Hessians, offset = hess
+  // Per instance, what its Jacobian leaves for its Hessian at the same point (compiled tapes).
+  std::vector<double> memo_;
+  double* memo(const Instance& inst) { return inst.memo >= 0 ? memo_.data() + inst.memo : nullptr; }
   std::vector<double> weights_;         // per instance output weights, offset = out
   std::vector<double> scaled_weights_;  // the same times the phase duration, for mapped points
   std::vector<int> mapped_points_;
@@ -422,6 +426,10 @@ int Transcription::Impl::add_instance(const ad::VectorFunction& fn,
   out_.resize(out_.size() + fn.num_outputs(), 0.0);
   jac_.resize(jac_.size() + fn.jacobian_pattern().size(), 0.0);
   hess_store_.resize(hess_store_.size() + fn.hessian_pattern().size(), 0.0);
+  if (fn.memo_size() > 0) {
+    inst.memo = static_cast<int>(memo_.size());
+    memo_.resize(memo_.size() + fn.memo_size(), 0.0);
+  }
   for (const auto& entries : map) {
     map_ptr_.push_back(static_cast<int>(map_entries_.size()));
     map_entries_.insert(map_entries_.end(), entries.begin(), entries.end());
@@ -1127,7 +1135,7 @@ bool Transcription::Impl::ensure_jacobians(const double* v) {
     for_point_instances(pt, [&](int i) {
       const Instance& inst = instances_[i];
       inst.fn(*this).jacobian(workspace(inst, thread), z_.data() + inst.z, out_.data() + inst.out,
-                              jac_.data() + inst.jac);
+                              jac_.data() + inst.jac, memo(inst));
     });
   });
   ok = check_mapped_points(&Impl::check_jacobian);
@@ -1135,7 +1143,7 @@ bool Transcription::Impl::ensure_jacobians(const double* v) {
     if (i < 0) return;
     const Instance& inst = instances_[i];
     inst.fn(*this).jacobian(workspace(inst, 0), z_.data() + inst.z, out_.data() + inst.out,
-                            jac_.data() + inst.jac);
+                            jac_.data() + inst.jac, memo(inst));
     ok = ok && check_jacobian(inst);
   };
   for (Compressed& c : compressed_) {
@@ -1236,7 +1244,8 @@ void Transcription::Impl::add_gradient(const Instance& inst, double scale, doubl
 
 void Transcription::Impl::eval_hessian_into(const Instance& inst, const double* weights) {
   if (hess_scatter.recording()) return;
-  inst.fn(*this).hessian(workspace(inst, 0), z_.data() + inst.z, weights, hess_buffer_.data());
+  inst.fn(*this).hessian(workspace(inst, 0), z_.data() + inst.z, weights, hess_buffer_.data(),
+                         memo(inst));
 }
 
 void Transcription::Impl::scatter_hessian(const Instance& inst, const double* h) {
@@ -1523,7 +1532,7 @@ bool Transcription::Impl::hessian(const double* v, double sigma, const double* l
       auto eval = [&](int i, const double* weights) {
         const Instance& inst = instances_[i];
         inst.fn(*this).hessian(workspace(inst, thread), z_.data() + inst.z, weights,
-                               hess_store_.data() + inst.hess);
+                               hess_store_.data() + inst.hess, memo(inst));
       };
       const Instance& fi = instances_[pt.dynamics];
       const int nx = layout.phases[pt.phase].num_states;

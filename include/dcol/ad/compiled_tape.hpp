@@ -24,10 +24,15 @@ struct CompiledTape {
   std::uint64_t fingerprint = 0;
   int width = 0;  // doubles per tangent row
   int nodes = 0;
-  // TapeProgram::forward<width> with the plan: values v and tangents t (guards not checked).
-  void (*forward)(const double* z, double* v, double* t) = nullptr;
-  // TapeProgram::hessian<width> with the plan.
-  void (*hessian)(const double* v, const double* t, const double* weights, double* abar,
+  // Doubles of the packed rows: the chunks of the tangent rows the reverse sweep reads (those of
+  // the operands of nonlinear nodes), one after the other. A point's values and packed rows are
+  // all its Hessian needs, a fraction of its tangents (the shuttle: 2 309 doubles against 14 800).
+  int packed = 0;
+  // TapeProgram::forward<width> with the plan: values v and tangents t (guards not checked), and
+  // the packed rows.
+  void (*forward)(const double* z, double* v, double* t, double* packed) = nullptr;
+  // TapeProgram::hessian<width> with the plan, from the values and the packed rows.
+  void (*hessian)(const double* v, const double* packed, const double* weights, double* abar,
                   double* half) = nullptr;
 };
 

@@ -50,6 +50,21 @@ class FunctionImpl {
   // Writes sum_i weights[i] * d2 out_i / dz2 at the Hessian pattern's entries.
   virtual void hessian(FunctionWorkspace& ws, const double* z, const double* weights,
                        double* hess) const = 0;
+  // Doubles a caller may keep per point, a memo, so that a Hessian after a Jacobian at the same
+  // point takes that Jacobian's forward sweep from it; 0 when the function keeps none.
+  virtual int memo_size() const { return 0; }
+  // jacobian() that also fills `memo` (memo_size() doubles); hessian() that uses it when it was
+  // filled at z (compared bit for bit), and ignores it otherwise.
+  virtual void jacobian_keeping(FunctionWorkspace& ws, const double* z, double* out, double* jac,
+                                double* memo) const {
+    (void)memo;
+    jacobian(ws, z, out, jac);
+  }
+  virtual void hessian_from(FunctionWorkspace& ws, const double* z, const double* weights,
+                            double* hess, const double* memo) const {
+    (void)memo;
+    hessian(ws, z, weights, hess);
+  }
 
   const std::string& name() const { return name_; }
   int num_inputs() const { return num_inputs_; }
@@ -119,6 +134,23 @@ class VectorFunction {
   }
   void hessian(Workspace& ws, const double* z, const double* weights, double* hess) const {
     impl_->hessian(ws.get(), z, weights, hess);
+  }
+  // With a memo of memo_size() doubles per point (see FunctionImpl); null memos are allowed.
+  int memo_size() const { return impl_->memo_size(); }
+  void jacobian(Workspace& ws, const double* z, double* out, double* jac, double* memo) const {
+    if (memo == nullptr) {
+      impl_->jacobian(ws.get(), z, out, jac);
+    } else {
+      impl_->jacobian_keeping(ws.get(), z, out, jac, memo);
+    }
+  }
+  void hessian(Workspace& ws, const double* z, const double* weights, double* hess,
+               const double* memo) const {
+    if (memo == nullptr) {
+      impl_->hessian(ws.get(), z, weights, hess);
+    } else {
+      impl_->hessian_from(ws.get(), z, weights, hess, memo);
+    }
   }
 
  private:
@@ -220,17 +252,19 @@ class HessianBuffersOf : public HessianBuffers {
 // Rows of `stride` doubles per node; all zero to start with (TapeProgram's conventions). The
 // Hessian's tangents have their own rows only when its plan differs from the Jacobian's.
 struct TapeBuffers {
-  TapeBuffers(int nodes, int stride, bool separate_hessian_tangents)
+  TapeBuffers(int nodes, int stride, bool separate_hessian_tangents, int packed_rows)
       : values(nodes),
         jacobian_tangents(static_cast<long>(nodes) * stride, 0.0),
         hessian_tangents(separate_hessian_tangents ? static_cast<long>(nodes) * stride : 0, 0.0),
         adjoints(nodes, 0.0),
-        hessian_half(static_cast<long>(stride) * stride, 0.0) {}
+        hessian_half(static_cast<long>(stride) * stride, 0.0),
+        packed(packed_rows, 0.0) {}
   std::size_t bytes() const {
     return bytes_of(values) + bytes_of(jacobian_tangents) + bytes_of(hessian_tangents) +
-           bytes_of(adjoints) + bytes_of(hessian_half);
+           bytes_of(adjoints) + bytes_of(hessian_half) + bytes_of(packed);
   }
-  std::vector<double> values, jacobian_tangents, hessian_tangents, adjoints, hessian_half;
+  // packed: a compiled tape's copy of the rows its reverse sweep reads (CompiledTape::packed).
+  std::vector<double> values, jacobian_tangents, hessian_tangents, adjoints, hessian_half, packed;
 };
 
 class AdWorkspace : public FunctionWorkspace {
@@ -267,6 +301,37 @@ class AdFunction final : public FunctionImpl {
   bool taped() const override { return tape_ != nullptr; }
   bool hessian_reuses_jacobian() const override { return tape_ != nullptr && shared_tangents_; }
   bool compiled() const override { return compiled_ != nullptr; }
+  // A compiled tape's memo: [filled flag, z, values, packed rows].
+  int memo_size() const override {
+    return compiled_ == nullptr ? 0 : 1 + num_inputs_ + tape_->size() + compiled_->packed;
+  }
+  void jacobian_keeping(FunctionWorkspace& ws, const double* z, double* out, double* jac,
+                        double* memo) const override {
+    if (compiled_ == nullptr) {
+      jacobian(ws, z, out, jac);
+      return;
+    }
+    memo[0] = 0.0;
+    if (jacobian_from_tape(static_cast<AdWorkspace&>(ws), z, out, jac, memo)) {
+      std::copy(z, z + num_inputs_, memo + 1);
+      memo[0] = 1.0;
+      return;
+    }
+    dispatch(jac_capacity_, [&](auto c) { jacobian_with<decltype(c)::value>(ws, z, out, jac); });
+  }
+  void hessian_from(FunctionWorkspace& ws, const double* z, const double* weights, double* hess,
+                    const double* memo) const override {
+    if (compiled_ == nullptr || memo[0] != 1.0 ||
+        std::memcmp(z, memo + 1, sizeof(double) * num_inputs_) != 0) {
+      hessian(ws, z, weights, hess);
+      return;
+    }
+    const double* values = memo + 1 + num_inputs_;
+    TapeBuffers& b = *static_cast<AdWorkspace&>(ws).tape;
+    compiled_->hessian(values, values + tape_->size(), weights, b.adjoints.data(),
+                       b.hessian_half.data());
+    extract_hessian(b.hessian_half.data(), hess);
+  }
   std::string tape_source(const std::string& name) const override {
     if (tape_ == nullptr || !shared_tangents_) return {};
     return compiled_tape_source(*tape_, tape_jacobian_, tape_stride_, name);
@@ -286,7 +351,8 @@ class AdFunction final : public FunctionImpl {
       });
     }
     if (tape_ != nullptr) {
-      ws->tape = std::make_unique<TapeBuffers>(tape_->size(), tape_stride_, !shared_tangents_);
+      ws->tape = std::make_unique<TapeBuffers>(tape_->size(), tape_stride_, !shared_tangents_,
+                                               compiled_ != nullptr ? compiled_->packed : 0);
       ws->tangents_at.resize(static_cast<std::size_t>(n));
     }
     return ws;
@@ -494,17 +560,21 @@ class AdFunction final : public FunctionImpl {
     }
   }
 
-  bool jacobian_from_tape(AdWorkspace& ws, const double* z, double* out, double* jac) const {
+  // With a memo (compiled tapes only) the values and packed rows go to the memo instead of ws.
+  bool jacobian_from_tape(AdWorkspace& ws, const double* z, double* out, double* jac,
+                          double* memo = nullptr) const {
     bool ok = false;
     with_capacity(tape_stride_, [&](auto c) {
       constexpr int W = decltype(c)::value;
       TapeBuffers& b = *ws.tape;
       ws.tangents_valid = false;
-      if (!forward_sweep<W>(tape_jacobian_, z, b.values.data(), b.jacobian_tangents.data())) {
+      double* values = memo != nullptr ? memo + 1 + num_inputs_ : b.values.data();
+      double* packed = memo != nullptr ? values + tape_->size() : b.packed.data();
+      if (!forward_sweep<W>(tape_jacobian_, z, values, b.jacobian_tangents.data(), packed)) {
         return;
       }
-      remember_tangents(ws, z);
-      tape_->outputs(b.values.data(), out);
+      if (memo == nullptr) remember_tangents(ws, z);
+      tape_->outputs(values, out);
       for (int e = 0; e < static_cast<int>(jacobian_pattern_.size()); ++e) {
         const int node = tape_->output_node(jacobian_pattern_[e].row);
         jac[e] = node < 0 ? 0.0
@@ -517,12 +587,23 @@ class AdFunction final : public FunctionImpl {
   }
 
   // The tape's forward sweep with `plan`, compiled when it can be (then the plan is the shared
-  // one).
+  // one, and the rows its reverse sweep reads are also copied to `packed`).
   template <int W>
-  bool forward_sweep(const TapePlan& plan, const double* z, double* v, double* t) const {
+  bool forward_sweep(const TapePlan& plan, const double* z, double* v, double* t,
+                     double* packed) const {
     if (compiled_ == nullptr) return tape_->template forward<W>(z, v, &plan, t);
-    compiled_->forward(z, v, t);
+    compiled_->forward(z, v, t, packed);
     return tape_->guards_hold(v);
+  }
+
+  // The Hessian pattern's entries of H = G + G^T from one half G in rows of tape_stride_.
+  void extract_hessian(const double* half, double* hess) const {
+    const int w = tape_stride_;
+    for (int e = 0; e < static_cast<int>(hessian_pattern_.size()); ++e) {
+      const int r = tape_direction_[hessian_pattern_[e].row];
+      const int c = tape_direction_[hessian_pattern_[e].col];
+      hess[e] = half[r * w + c] + half[c * w + r];
+    }
   }
 
   // With shared tangents the Jacobian's buffers hold z's values and tangents from now on.
@@ -547,21 +628,19 @@ class AdFunction final : public FunctionImpl {
           std::memcmp(z, ws.tangents_at.data(), sizeof(double) * ws.tangents_at.size()) == 0;
       if (!reuse) {
         ws.tangents_valid = false;
-        if (!forward_sweep<W>(tape_hessian_, z, b.values.data(), tangents)) return;
+        if (!forward_sweep<W>(tape_hessian_, z, b.values.data(), tangents, b.packed.data())) {
+          return;
+        }
         remember_tangents(ws, z);
       }
       double* half = b.hessian_half.data();
       if (compiled_ != nullptr) {
-        compiled_->hessian(b.values.data(), tangents, weights, b.adjoints.data(), half);
+        compiled_->hessian(b.values.data(), b.packed.data(), weights, b.adjoints.data(), half);
       } else {
         tape_->template hessian<W>(tape_hessian_, b.values.data(), tangents, weights,
                                    b.adjoints.data(), half);
       }
-      for (int e = 0; e < static_cast<int>(hessian_pattern_.size()); ++e) {
-        const int r = tape_direction_[hessian_pattern_[e].row];
-        const int c = tape_direction_[hessian_pattern_[e].col];
-        hess[e] = half[r * W + c] + half[c * W + r];
-      }
+      extract_hessian(half, hess);
       ok = true;
     });
     return ok;

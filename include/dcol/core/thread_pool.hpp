@@ -9,6 +9,10 @@
 // slowed a memory-bound loop on the other core 1.7 times there, pausing by about 15 %), and the
 // caller only notifies workers that went to sleep; and the caller never waits for a worker that has
 // not joined the run: once every task is taken it waits only for the tasks still running.
+//
+// Each thread has a block of a run's tasks, the same block in every run of the same size, and
+// takes tasks from the others' blocks only when its own is done: what a task leaves in memory for
+// the next run (a point's Jacobian kept for its Hessian) then stays in the cache of its core.
 #pragma once
 
 #include <algorithm>
@@ -38,6 +42,7 @@ class ThreadPool {
   // one per hardware thread.
   explicit ThreadPool(int threads) {
     threads = resolve(threads);
+    blocks_ = std::make_unique<Block[]>(static_cast<std::size_t>(threads));
     workers_.reserve(static_cast<std::size_t>(threads - 1));
     for (int t = 1; t < threads; ++t) workers_.emplace_back([this, t] { work(t); });
   }
@@ -79,13 +84,18 @@ class ThreadPool {
       return;
     }
     using Callable = std::remove_reference_t<Task>;
-    Job job{count, [](void* fn, int i, int thread) { (*static_cast<Callable*>(fn))(i, thread); },
+    Job job{[](void* fn, int i, int thread) { (*static_cast<Callable*>(fn))(i, thread); },
             const_cast<void*>(static_cast<const void*>(std::addressof(task)))};
     bool wake = false;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       job_ = &job;
-      next_.store(0, std::memory_order_relaxed);
+      const int n = size();
+      for (int t = 0; t < n; ++t) {
+        blocks_[t].next.store(static_cast<int>(static_cast<long>(count) * t / n),
+                              std::memory_order_relaxed);
+        blocks_[t].end = static_cast<int>(static_cast<long>(count) * (t + 1) / n);
+      }
       generation_.fetch_add(1, std::memory_order_release);
       wake = sleeping_ > 0;
     }
@@ -111,22 +121,41 @@ class ThreadPool {
 
  private:
   struct Job {
-    int count;
     void (*call)(void*, int, int);
     void* fn;
   };
 
+  // Tasks [next, end) of one thread's block; next is taken by every task: a cache line of its own.
+  struct alignas(64) Block {
+    std::atomic<int> next{0};
+    int end = 0;
+  };
+
+  // The thread's own block first, then the others' in turn.
   void drain(const Job& job, int thread) {
-    for (int i = next_.fetch_add(1, std::memory_order_relaxed); i < job.count;
-         i = next_.fetch_add(1, std::memory_order_relaxed)) {
-      try {
-        job.call(job.fn, i, thread);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mutex_);
-        if (!error_) error_ = std::current_exception();
-        next_.store(job.count, std::memory_order_relaxed);
+    const int n = size();
+    for (int k = 0; k < n; ++k) {
+      Block& block = blocks_[(thread + k) % n];
+      for (int i = block.next.fetch_add(1, std::memory_order_relaxed); i < block.end;
+           i = block.next.fetch_add(1, std::memory_order_relaxed)) {
+        try {
+          job.call(job.fn, i, thread);
+        } catch (...) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          if (!error_) error_ = std::current_exception();
+          for (int t = 0; t < n; ++t) {
+            blocks_[t].next.store(blocks_[t].end, std::memory_order_relaxed);
+          }
+        }
       }
     }
+  }
+
+  bool tasks_left() const {
+    for (int t = 0; t < size(); ++t) {
+      if (blocks_[t].next.load(std::memory_order_relaxed) < blocks_[t].end) return true;
+    }
+    return false;
   }
 
   // A short wait that leaves the core's resources to others, without a system call.
@@ -172,7 +201,7 @@ class ThreadPool {
         if (stopping_.load(std::memory_order_relaxed)) return;
         seen = generation_.load(std::memory_order_relaxed);
         // Join only while tasks are left: the caller then waits for this thread's tasks.
-        if (job_ == nullptr || next_.load(std::memory_order_relaxed) >= job_->count) continue;
+        if (job_ == nullptr || !tasks_left()) continue;
         job = job_;
         joined_.fetch_add(1, std::memory_order_relaxed);
       }
@@ -188,7 +217,7 @@ class ThreadPool {
   mutable std::mutex mutex_;
   std::condition_variable start_, done_;
   const Job* job_ = nullptr;
-  alignas(64) std::atomic<int> next_{0};    // taken by every task: a cache line of its own
+  std::unique_ptr<Block[]> blocks_;         // one per thread, the caller's first
   alignas(64) std::atomic<int> joined_{0};  // workers in the current run
   int sleeping_ = 0;                        // workers waiting on start_
   bool caller_waiting_ = false;             // the caller waits on done_

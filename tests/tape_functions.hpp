@@ -19,6 +19,7 @@ struct AllOperations {
     using std::asin;
     using std::atan;
     using std::atan2;
+    using std::ceil;
     using std::cos;
     using std::cosh;
     using std::exp;
@@ -34,6 +35,9 @@ struct AllOperations {
     out[1] = sqrt(1.0 + c * c) * log(2.0 + b * b) + pow(a * a + 1.0, 1.5) - 3.0 / (1.0 + d * d);
     out[2] = atan2(a, b + 3.0) + tanh(c * d) + asin(0.3 * a) + acos(0.2 * d) + atan(b * c);
     out[3] = sinh(0.5 * a) * cosh(0.3 * b) + tan(0.4 * c) + pow(2.0, d) + pow(1.5 + a * a, b);
+    // Integer and negative exponents and a base other than 2, which a compiler could fold.
+    out[3] += pow(1.2 + a * a, 2.0) * pow(1.1 + b * b, -1.0) + pow(1.3 + c * c, 3.0) +
+              pow(1.4 + d * d, 4.0) + pow(3.0, c) + ceil(2.0 * a) * d;
     out[4] = atan2(2.0, a * e + 3.0) + atan2(b * c, -1.5) + 1.0 * (a - 0.0) - (0.0 - e);
     T acc = a;
     acc += b;

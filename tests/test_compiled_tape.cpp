@@ -4,6 +4,7 @@
 // model with other parameters is interpreted.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -33,6 +34,12 @@ Derivatives derivatives(const VectorFunction& f, const Eigen::VectorXd& z,
   return d;
 }
 
+// Bit for bit: -0 differs from +0, and a NaN equals the same NaN.
+bool same_bits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  return a.size() == b.size() &&
+         std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
+}
+
 // The compiled and the interpreted tape of f agree exactly at random points in [-r, r]^n.
 template <class F>
 void expect_compiled_equals_interpreted(const char* name, int n, int m, F f, double r) {
@@ -49,13 +56,9 @@ void expect_compiled_equals_interpreted(const char* name, int n, int m, F f, dou
     for (int i = 0; i < n; ++i) z[i] = u(rng);
     for (int i = 0; i < m; ++i) w[i] = u(rng);
     const Derivatives a = derivatives(compiled, z, w), b = derivatives(interpreted, z, w);
-    for (int i = 0; i < m; ++i) EXPECT_EQ(a.out[i], b.out[i]) << name << " output " << i;
-    for (Eigen::Index e = 0; e < a.jac.size(); ++e) {
-      EXPECT_EQ(a.jac[e], b.jac[e]) << name << " Jacobian entry " << e;
-    }
-    for (Eigen::Index e = 0; e < a.hess.size(); ++e) {
-      EXPECT_EQ(a.hess[e], b.hess[e]) << name << " Hessian entry " << e;
-    }
+    EXPECT_TRUE(same_bits(a.out, b.out)) << name << " outputs at " << z.transpose();
+    EXPECT_TRUE(same_bits(a.jac, b.jac)) << name << " Jacobian at " << z.transpose();
+    EXPECT_TRUE(same_bits(a.hess, b.hess)) << name << " Hessian at " << z.transpose();
   }
 }
 
@@ -68,7 +71,8 @@ TEST(CompiledTape, ShuttleArmEqualsTheInterpreter) {
                                      dcol::test::ShuttlePoint{dcol::models::ShuttleArm()}, 1.0);
 }
 
-TEST(CompiledTape, RowsOf16And32EqualTheInterpreter) {
+TEST(CompiledTape, RowsOf4And16And32EqualTheInterpreter) {
+  expect_compiled_equals_interpreted("branching", 2, 2, dcol::test::Branching{}, 0.9);
   expect_compiled_equals_interpreted("windows 13", 13, 14, dcol::test::SlidingWindows<13>{}, 0.9);
   expect_compiled_equals_interpreted("windows 27", 27, 28, dcol::test::SlidingWindows<27>{}, 0.9);
 }
@@ -115,11 +119,11 @@ TEST(CompiledTape, MemoOfAJacobianServesTheHessianAtItsPointOnly) {
   auto jacobian_ws = f.make_workspace(), hessian_ws = f.make_workspace();
   Eigen::VectorXd out(12), jac(f.jacobian_pattern().size()), hess(f.hessian_pattern().size());
   f.jacobian(jacobian_ws, z.data(), out.data(), jac.data(), memo.data());
-  EXPECT_EQ(jac, at_z.jac);
+  EXPECT_TRUE(same_bits(jac, at_z.jac));
   f.hessian(hessian_ws, z.data(), w.data(), hess.data(), memo.data());
-  EXPECT_EQ(hess, at_z.hess);
+  EXPECT_TRUE(same_bits(hess, at_z.hess));
   f.hessian(hessian_ws, other.data(), w.data(), hess.data(), memo.data());
-  EXPECT_EQ(hess, at_other.hess);
+  EXPECT_TRUE(same_bits(hess, at_other.hess));
 
   // Values and packed rows follow the flag and z: spoiling them changes the Hessian at z.
   for (std::size_t i = 1 + 16; i < memo.size(); ++i) memo[i] *= 2.0;
@@ -197,6 +201,22 @@ TEST(CompiledTape, LookupNeedsFingerprintWidthAndSize) {
   EXPECT_EQ(dcol::ad::find_compiled_tape(fingerprint, 32, nodes), nullptr);
   EXPECT_EQ(dcol::ad::find_compiled_tape(fingerprint, 16, nodes + 1), nullptr);
   EXPECT_EQ(dcol::ad::find_compiled_tape(fingerprint + 1, 16, nodes), nullptr);
+}
+
+// A file written for another version of the sweeps is not used.
+TEST(CompiledTape, LookupNeedsTheCurrentFormat) {
+  dcol::ad::CompiledTape old_format;
+  old_format.fingerprint = 12345;
+  old_format.format = dcol::ad::kCompiledTapeFormat - 1;
+  old_format.width = 4;
+  old_format.nodes = 3;
+  dcol::ad::register_compiled_tape(old_format);
+  EXPECT_EQ(dcol::ad::find_compiled_tape(12345, 4, 3), nullptr);
+  dcol::ad::CompiledTape current = old_format;
+  current.format = dcol::ad::kCompiledTapeFormat;
+  current.fingerprint = 12346;
+  dcol::ad::register_compiled_tape(current);
+  EXPECT_NE(dcol::ad::find_compiled_tape(12346, 4, 3), nullptr);
 }
 
 }  // namespace

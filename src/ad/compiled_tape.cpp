@@ -135,7 +135,8 @@ class SourceWriter {
     forward();
     hessian();
     out_ << "const dcol::ad::CompiledTapeRegistration registration({" << fingerprint << "ull, "
-         << width_ << ", " << program_.size() << ", " << packed_ << ", &forward, &hessian});\n\n"
+         << kCompiledTapeFormat << ", " << width_ << ", " << program_.size() << ", " << packed_
+         << ", &forward, &hessian});\n\n"
          << "}  // namespace\n// clang-format on\n";
     return out_.str();
   }
@@ -144,9 +145,14 @@ class SourceWriter {
   int row(int node) const { return node * width_; }
   bool moves(int k) const { return plan_.lo[k] < plan_.hi[k]; }
 
+  // The node as a local constant. GCC evaluates pow with a known exponent or base (and log of a
+  // known base) in its own rounding, so those constants are read through unfolded().
   std::string node_literal(const TapeNode& n) const {
-    return "static constexpr TapeNode n{TapeOp::" + std::string(op_name(n.op)) + ", " +
-           std::to_string(n.a) + ", " + std::to_string(n.b) + ", " + literal(n.c) + "};";
+    const bool fold_safe = n.op != TapeOp::kPowConst && n.op != TapeOp::kConstPow;
+    const std::string c = fold_safe ? literal(n.c) : "dcol::ad::unfolded(" + literal(n.c) + ")";
+    return std::string(fold_safe ? "static constexpr" : "const") +
+           " TapeNode n{TapeOp::" + op_name(n.op) + ", " + std::to_string(n.a) + ", " +
+           std::to_string(n.b) + ", " + c + "};";
   }
 
   // t[k's row] = expression over k's chunks; `expression` uses i for the position in the row.
@@ -324,9 +330,16 @@ const CompiledTape* find_compiled_tape(std::uint64_t fingerprint, int width, int
   Registry& r = registry();
   std::lock_guard<std::mutex> lock(r.mutex);
   for (const CompiledTape& tape : r.tapes) {
-    if (tape.fingerprint == fingerprint && tape.width == width && tape.nodes == nodes) return &tape;
+    if (tape.fingerprint == fingerprint && tape.format == kCompiledTapeFormat &&
+        tape.width == width && tape.nodes == nodes) {
+      return &tape;
+    }
   }
   return nullptr;
+}
+
+double unfolded(double c) {
+  return c;
 }
 
 std::string compiled_tape_source(const TapeProgram& program, const TapePlan& plan, int width,

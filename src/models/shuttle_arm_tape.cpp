@@ -8844,7 +8844,7 @@ DCOL_VECTOR_CLONES void hessian(const double* __restrict v, const double* __rest
   }
 }
 
-const dcol::ad::CompiledTapeRegistration registration({4904229796061476188ull, 16, 925, 1384, &forward, &hessian});
+const dcol::ad::CompiledTapeRegistration registration({4904229796061476188ull, 1, 16, 925, 1384, &forward, &hessian});
 
 }  // namespace
 // clang-format on

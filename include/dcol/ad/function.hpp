@@ -312,6 +312,10 @@ class AdFunction final : public FunctionImpl {
       return;
     }
     memo[0] = 0.0;
+    if (jac_columns_.empty()) {
+      jacobian(ws, z, out, jac);
+      return;
+    }
     if (jacobian_from_tape(static_cast<AdWorkspace&>(ws), z, out, jac, memo)) {
       std::copy(z, z + num_inputs_, memo + 1);
       memo[0] = 1.0;

@@ -108,14 +108,43 @@ solution::Solution extract_solution(const Transcription& nlp, const nlp::SolveRe
   return s;
 }
 
-nlp::StartPoint warm_start(const Transcription& nlp, const solution::Solution& previous) {
+namespace {
+
+// Why a previous solution's multipliers cannot be mapped onto this NLP's layout ("" if they can).
+std::string unmappable_multipliers(const Transcription& nlp, const solution::Solution& previous) {
+  const transcription::Layout& layout = nlp.layout();
+  if (previous.time_bound_multipliers.size() != layout.phases.size()) {
+    return "the previous solution has time-bound multipliers for " +
+           std::to_string(previous.time_bound_multipliers.size()) + " phases, this problem " +
+           std::to_string(layout.phases.size());
+  }
+  if (previous.linkage_multipliers.size() != layout.linkage_rows) {
+    return "the previous solution has " + std::to_string(previous.linkage_multipliers.size()) +
+           " linkage multipliers, this problem " + std::to_string(layout.linkage_rows) +
+           " linkage rows";
+  }
+  for (std::size_t ph = 0; ph < previous.phases.size(); ++ph) {
+    if (previous.phases[ph].costates.cols() == 0) {
+      return "phase " + std::to_string(ph) + " of the previous solution has no costate estimates";
+    }
+  }
+  return "";
+}
+
+}  // namespace
+
+nlp::StartPoint warm_start(const Transcription& nlp, const solution::Solution& previous,
+                           std::string* note) {
+  std::string zeroed = unmappable_multipliers(nlp, previous);
+  if (note != nullptr) *note = zeroed;
   nlp::StartPoint start;
   start.x = interpolate_start(nlp, previous);
+  if (!zeroed.empty()) return start;
+  auto add_zeroed = [&zeroed](std::size_t ph, const std::string& what) {
+    zeroed += (zeroed.empty() ? "" : "; ") + std::string("phase ") + std::to_string(ph) + ": " +
+              what + " start at 0 (the previous solution has none for these rows)";
+  };
   const transcription::Layout& layout = nlp.layout();
-  bool complete = previous.linkage_multipliers.size() == layout.linkage_rows &&
-                  previous.time_bound_multipliers.size() == layout.phases.size();
-  for (const auto& p : previous.phases) complete = complete && p.costates.cols() > 0;
-  if (!complete) return start;
   const int n = nlp.num_variables();
   start.bound_lower_multipliers = VectorXd::Zero(n);
   start.bound_upper_multipliers = VectorXd::Zero(n);
@@ -144,12 +173,14 @@ nlp::StartPoint warm_start(const Transcription& nlp, const solution::Solution& p
       }
     }
     const int np_out = pl.path_rows_per_point;
+    const bool path_mapped = np_out > 0 && from.path_multipliers.rows() == np_out;
+    const bool bounds_mapped = from.bound_lower_density.rows() == nx + nu;
+    if (np_out > 0 && !path_mapped) add_zeroed(ph, "the path-constraint multipliers");
+    if (!bounds_mapped) add_zeroed(ph, "the bound multipliers of states and controls");
     auto set_point = [&](int var, int path_row, double tau, double weight) {
       const double w = T * weight;
-      if (np_out > 0 && from.path_multipliers.rows() == np_out) {
-        lam.segment(path_row, np_out) = at(from.path_multipliers, tau) * w;
-      }
-      if (from.bound_lower_density.rows() == nx + nu) {
+      if (path_mapped) lam.segment(path_row, np_out) = at(from.path_multipliers, tau) * w;
+      if (bounds_mapped) {
         start.bound_lower_multipliers.segment(var, nx + nu) = at(from.bound_lower_density, tau) * w;
         start.bound_upper_multipliers.segment(var, nx + nu) = at(from.bound_upper_density, tau) * w;
       }
@@ -165,6 +196,8 @@ nlp::StartPoint warm_start(const Transcription& nlp, const solution::Solution& p
     const int boundary = pl.boundary_rows + (pl.duration_row >= 0);
     if (from.boundary_multipliers.size() == boundary) {
       lam.segment(pl.boundary_row, boundary) = from.boundary_multipliers;
+    } else if (boundary > 0) {
+      add_zeroed(ph, "the boundary-condition multipliers");
     }
     const Eigen::Vector4d& z = previous.time_bound_multipliers[ph];
     if (pl.t0 >= 0) {
@@ -182,7 +215,13 @@ nlp::StartPoint warm_start(const Transcription& nlp, const solution::Solution& p
         previous.parameter_lower_multipliers;
     start.bound_upper_multipliers.segment(layout.parameter, layout.num_parameters) =
         previous.parameter_upper_multipliers;
+  } else if (layout.num_parameters > 0) {
+    zeroed += (zeroed.empty() ? "" : "; ") +
+              std::string("the parameters' bound multipliers start at 0 (the previous solution ") +
+              "has " + std::to_string(previous.parameter_lower_multipliers.size()) +
+              ", this problem " + std::to_string(layout.num_parameters) + " parameters)";
   }
+  if (note != nullptr) *note = zeroed;
   return start;
 }
 
@@ -263,14 +302,24 @@ solution::Solution solve(const ocp::Problem& problem, const SolveOptions& option
     same_layout = previous.phases[ph].mesh == phases[ph].mesh &&
                   previous.phases[ph].scheme == phases[ph].scheme;
   }
-  if (same_layout) {
+  std::string note;
+  if (same_layout && options.warm_start_multipliers && previous.nlp.has_multipliers()) {
     start = previous.nlp;
+  } else if (same_layout) {
+    start.x = previous.nlp.x;
   } else if (options.warm_start_multipliers) {
-    start = warm_start(nlp, previous);
+    start = warm_start(nlp, previous, &note);
   } else {
     start.x = interpolate_start(nlp, previous);
   }
-  return run(nlp, options, start, seconds_since(t0));
+  if (options.warm_start_multipliers && !start.has_multipliers() && note.empty()) {
+    note = "the previous solution carries no multipliers";
+  }
+  solution::Solution s = run(nlp, options, start, seconds_since(t0));
+  s.start = start.has_multipliers() ? solution::StartKind::kValuesAndMultipliers
+                                    : solution::StartKind::kValues;
+  s.start_note = std::move(note);
+  return s;
 }
 
 }  // namespace dcol

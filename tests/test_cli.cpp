@@ -964,6 +964,16 @@ TEST(CliShuttle, Table1FileReachesTheStoredOptima) {
         << "member " << k + 1;
     ASSERT_EQ(stages.size(), k == 0 ? 2u : 1u) << "member " << k + 1;
     EXPECT_EQ(stages[stages.size() - 1]["name"].as<std::string>(), "wall");
+    // The free-space stage has no wall rows, so their multipliers start at 0, and the record
+    // says so; a secant start has every multiplier.
+    const YAML::Node wall = stages[stages.size() - 1];
+    EXPECT_EQ(wall["start"].as<std::string>(), "values and multipliers") << "member " << k + 1;
+    if (k == 0) {
+      EXPECT_THAT(wall["start_note"].as<std::string>(),
+                  HasSubstr("phase 0: the path-constraint multipliers start at 0"));
+    } else {
+      EXPECT_FALSE(wall["start_note"]) << "member " << k + 1;
+    }
     // The wall stage's barrier start is the file's for the first member, the neighbour
     // options' for the others.
     const YAML::Node ipopt = YAML::LoadFile(dir + "/" + m["folder"].as<std::string>() +

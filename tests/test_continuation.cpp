@@ -77,6 +77,54 @@ TEST(Continuation, StagesCanRefine) {
   EXPECT_EQ(r.stages[1].refinement_stop, "tolerance met");
 }
 
+// A solve from a previous solution says how it started, and what of the previous multipliers it
+// could not use when they were asked for.
+TEST(WarmStart, SaysHowItStartedAndWhatItCouldNotCarryOver) {
+  using dcol::solution::StartKind;
+  const auto problem = dcol::models::brachistochrone();
+  const auto coarse = dcol::solve(problem, hs(8));
+  ASSERT_TRUE(coarse.succeeded());
+  EXPECT_EQ(coarse.start, StartKind::kGuess);
+  EXPECT_EQ(coarse.start_note, "");
+
+  auto same = hs(8);
+  EXPECT_EQ(dcol::solve(problem, same, coarse).start, StartKind::kValuesAndMultipliers);
+  same.warm_start_multipliers = false;  // also on the same layout: values only
+  const auto values_only = dcol::solve(problem, same, coarse);
+  EXPECT_EQ(values_only.start, StartKind::kValues);
+  EXPECT_EQ(values_only.start_note, "");
+
+  auto finer = hs(16);
+  const auto mapped = dcol::solve(problem, finer, coarse);
+  EXPECT_EQ(mapped.start, StartKind::kValuesAndMultipliers);
+  EXPECT_EQ(mapped.start_note, "");
+
+  auto no_costates = coarse;
+  no_costates.phases[0].costates.resize(0, 0);
+  const auto without = dcol::solve(problem, finer, no_costates);
+  ASSERT_TRUE(without.succeeded());
+  EXPECT_EQ(without.start, StartKind::kValues);
+  EXPECT_EQ(without.start_note, "phase 0 of the previous solution has no costate estimates");
+  std::string note = "stale";
+  EXPECT_FALSE(
+      dcol::warm_start(dcol::transcription::Transcription(problem, dcol::grids_for(problem, finer)),
+                       no_costates, &note)
+          .has_multipliers());
+  EXPECT_EQ(note, without.start_note);
+
+  auto no_bound_densities = coarse;
+  no_bound_densities.phases[0].bound_lower_density.resize(0, 0);
+  const auto partial = dcol::solve(problem, finer, no_bound_densities);
+  EXPECT_EQ(partial.start, StartKind::kValuesAndMultipliers);
+  EXPECT_NE(partial.start_note.find("phase 0: the bound multipliers of states and controls start "
+                                    "at 0"),
+            std::string::npos)
+      << partial.start_note;
+
+  finer.warm_start_multipliers = false;  // nothing asked for, nothing to report
+  EXPECT_EQ(dcol::solve(problem, finer, no_costates).start_note, "");
+}
+
 // Minimum energy for x'' = u rest to rest over `distance` in 1 s: a linear-quadratic problem, so
 // the NLP's solution (values and multipliers) is linear in the distance.
 dcol::ocp::Problem energy_over(double distance) {

@@ -261,6 +261,11 @@ OutputReport write_outputs(const io::ProblemFile& file, const solution::Solution
       w.field("guess_from", file.start_path);
       w.field("guess_multipliers", file.start_multipliers);
     }
+    if (route != nullptr && !route->result.stages.empty()) {
+      const StageResult& first = route->result.stages.front();
+      w.field("start", solution::to_string(first.start));
+      if (!first.start_note.empty()) w.field("start_note", first.start_note);
+    }
     w.end_object();
   });
   result.add_section("exit_code", [&](io::JsonWriter& w) { w.value(request.exit_code); });
@@ -354,6 +359,8 @@ OutputReport write_outputs(const io::ProblemFile& file, const solution::Solution
         w.field("warm_start_multipliers", sf.warm_start_multipliers);
         if (i < route->result.stages.size()) {
           const StageResult& r = route->result.stages[i];
+          w.field("start", solution::to_string(r.start));
+          if (!r.start_note.empty()) w.field("start_note", r.start_note);
           w.field("status", nlp::to_string(r.solution.status));
           w.field("succeeded", r.solution.succeeded());
           w.field("objective", r.solution.objective);

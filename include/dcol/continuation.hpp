@@ -32,6 +32,9 @@ struct StageResult {
   std::vector<refine::RefinementRound> refinement;  // empty without refinement
   std::string refinement_stop;
   double seconds = 0.0;
+  // How the stage's (first) solve started, from its solution or its first refinement round.
+  solution::StartKind start = solution::StartKind::kGuess;
+  std::string start_note;
 };
 
 struct ContinuationResult {

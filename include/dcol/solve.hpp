@@ -46,9 +46,11 @@ std::vector<transcription::PhaseGrid> grids_for(const ocp::Problem& problem,
 VectorXd interpolate_start(const transcription::Transcription& nlp,
                            const solution::Solution& start);
 // The NLP start (primal values and, when `start` has them, multipliers mapped through their
-// densities in time) that continues `start` on `nlp`'s meshes.
-nlp::StartPoint warm_start(const transcription::Transcription& nlp,
-                           const solution::Solution& start);
+// densities in time) that continues `start` on `nlp`'s meshes. `note`, when given, receives why
+// the multipliers could not be mapped (the start then has values only) or which of them start
+// at 0 for want of data in `start`; it is cleared when all were mapped.
+nlp::StartPoint warm_start(const transcription::Transcription& nlp, const solution::Solution& start,
+                           std::string* note = nullptr);
 solution::Solution extract_solution(const transcription::Transcription& nlp,
                                     const nlp::SolveResult& result);
 

@@ -124,6 +124,8 @@ RefinementResult solve_with_refinement(const ocp::Problem& problem, const SolveO
     r.scheme = o.grids.front().scheme;
     r.iterations = s.iterations;
     r.status = s.status;
+    r.start = s.start;
+    r.start_note = s.start_note;
     r.seconds = seconds_since(t0);
     for (const auto& g : o.grids) r.intervals += g.mesh.intervals();
     if (!s.succeeded()) {

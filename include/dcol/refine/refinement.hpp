@@ -56,6 +56,8 @@ struct RefinementRound {
   int iterations = 0;
   double seconds = 0.0;  // set-up plus solve
   nlp::SolveStatus status = nlp::SolveStatus::kSolverError;
+  solution::StartKind start = solution::StartKind::kGuess;  // how the round's solve started
+  std::string start_note;                                   // Solution::start_note
 };
 
 struct RefinementResult {

@@ -33,6 +33,22 @@ struct ConstraintMargin {
   double min_margin_nodes = 0.0;
 };
 
+// How a solve started (solve.hpp): from the problem's own guesses, or from a previous solution's
+// values, with or without its multipliers.
+enum class StartKind { kGuess, kValues, kValuesAndMultipliers };
+
+inline const char* to_string(StartKind kind) {
+  switch (kind) {
+    case StartKind::kGuess:
+      return "guess";
+    case StartKind::kValues:
+      return "values";
+    case StartKind::kValuesAndMultipliers:
+      return "values and multipliers";
+  }
+  return "guess";
+}
+
 struct Solution {
   nlp::SolveStatus status = nlp::SolveStatus::kSolverError;
   std::string message;
@@ -53,6 +69,10 @@ struct Solution {
   // Multipliers of the bounds on t0 and tf per phase and on the parameters (z_L - z_U).
   std::vector<Eigen::Vector4d> time_bound_multipliers;  // (z_L t0, z_U t0, z_L tf, z_U tf)
   VectorXd parameter_lower_multipliers, parameter_upper_multipliers;
+  StartKind start = StartKind::kGuess;
+  // When a previous solution's multipliers were asked for: why they were not used, or which of
+  // them started at 0 (the previous solution had none for those rows). Empty otherwise.
+  std::string start_note;
 
   bool succeeded() const { return nlp::succeeded(status); }
 };

@@ -111,6 +111,58 @@ TEST(ThreadPool, RunsWithAndWithoutPausesRunEveryTaskOnce) {
   }
 }
 
+// Each thread runs tasks of its own block (thread t of n: [count t / n, count (t + 1) / n)) in
+// order first, and others' only once its own block is taken: after a task from another block a
+// thread never returns to its own.
+TEST(ThreadPool, EachThreadDrainsItsOwnBlockBeforeTakingOthers) {
+  dcol::ThreadPool pool(3);
+  const int n = pool.size();
+  for (int count : {3, 10, 301, 3000}) {
+    for (int repeat = 0; repeat < 20; ++repeat) {
+      std::vector<std::vector<int>> ran(static_cast<std::size_t>(n));
+      for (auto& r : ran) r.reserve(static_cast<std::size_t>(count));
+      pool.run(count, [&](int i, int thread) {
+        if (i % 7 == 0) std::this_thread::sleep_for(std::chrono::microseconds(20));
+        ran[static_cast<std::size_t>(thread)].push_back(i);
+      });
+      int total = 0;
+      for (int t = 0; t < n; ++t) {
+        const long first = static_cast<long>(count) * t / n,
+                   end = static_cast<long>(count) * (t + 1) / n;
+        const std::vector<int>& mine = ran[static_cast<std::size_t>(t)];
+        total += static_cast<int>(mine.size());
+        std::size_t k = 0;
+        for (; k < mine.size() && mine[k] >= first && mine[k] < end; ++k) {
+          if (k > 0) {
+            ASSERT_LT(mine[k - 1], mine[k]) << "thread " << t << ", count " << count;
+          }
+        }
+        for (; k < mine.size(); ++k) {
+          ASSERT_FALSE(mine[k] >= first && mine[k] < end)
+              << "thread " << t << " went back to its own block, count " << count;
+        }
+      }
+      ASSERT_EQ(total, count);
+    }
+  }
+}
+
+// A thread held up in its first task does not hold up its block: the others take the rest.
+TEST(ThreadPool, TheOthersTakeTheBlockOfAThreadHeldUp) {
+  dcol::ThreadPool pool(2);
+  const int count = 100;  // block 1: tasks 50 to 99
+  std::vector<std::atomic<int>> thread_of(count);
+  pool.run(count, [&](int i, int thread) {
+    if (i == count / 2) std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    thread_of[static_cast<std::size_t>(i)] = thread;
+  });
+  // Whichever thread sleeps in task 50, the other runs the rest of block 1 meanwhile.
+  const int sleeper = thread_of[count / 2];
+  int taken_by_the_other = 0;
+  for (int i = count / 2 + 1; i < count; ++i) taken_by_the_other += thread_of[i] != sleeper;
+  EXPECT_EQ(taken_by_the_other, count / 2 - 1);
+}
+
 // Tasks passed as named (lvalue) callables, also const ones.
 TEST(ThreadPool, AcceptsNamedCallables) {
   dcol::ThreadPool pool(2);

@@ -307,21 +307,8 @@ class AdFunction final : public FunctionImpl {
   }
   void jacobian_keeping(FunctionWorkspace& ws, const double* z, double* out, double* jac,
                         double* memo) const override {
-    if (compiled_ == nullptr) {
-      jacobian(ws, z, out, jac);
-      return;
-    }
-    memo[0] = 0.0;
-    if (jac_columns_.empty()) {
-      jacobian(ws, z, out, jac);
-      return;
-    }
-    if (jacobian_from_tape(static_cast<AdWorkspace&>(ws), z, out, jac, memo)) {
-      std::copy(z, z + num_inputs_, memo + 1);
-      memo[0] = 1.0;
-      return;
-    }
-    dispatch(jac_capacity_, [&](auto c) { jacobian_with<decltype(c)::value>(ws, z, out, jac); });
+    if (compiled_ != nullptr) memo[0] = 0.0;
+    jacobian_into(ws, z, out, jac, compiled_ != nullptr ? memo : nullptr);
   }
   void hessian_from(FunctionWorkspace& ws, const double* z, const double* weights, double* hess,
                     const double* memo) const override {
@@ -368,12 +355,7 @@ class AdFunction final : public FunctionImpl {
   }
 
   void jacobian(FunctionWorkspace& ws, const double* z, double* out, double* jac) const override {
-    if (jac_columns_.empty()) {
-      eval(ws, z, out);
-      return;
-    }
-    if (tape_ != nullptr && jacobian_from_tape(static_cast<AdWorkspace&>(ws), z, out, jac)) return;
-    dispatch(jac_capacity_, [&](auto c) { jacobian_with<decltype(c)::value>(ws, z, out, jac); });
+    jacobian_into(ws, z, out, jac, nullptr);
   }
 
   void hessian(FunctionWorkspace& ws, const double* z, const double* weights,
@@ -388,6 +370,24 @@ class AdFunction final : public FunctionImpl {
 
  private:
   static constexpr int kHint = CapacityHint<F>::value;
+
+  // The Jacobian from the tape where it applies, else by dual numbers. With a memo (compiled
+  // tapes only) the tape's forward sweep fills it for hessian_from, and marks it filled.
+  void jacobian_into(FunctionWorkspace& ws, const double* z, double* out, double* jac,
+                     double* memo) const {
+    if (jac_columns_.empty()) {
+      eval(ws, z, out);
+      return;
+    }
+    if (tape_ != nullptr && jacobian_from_tape(static_cast<AdWorkspace&>(ws), z, out, jac, memo)) {
+      if (memo != nullptr) {
+        std::copy(z, z + num_inputs_, memo + 1);
+        memo[0] = 1.0;
+      }
+      return;
+    }
+    dispatch(jac_capacity_, [&](auto c) { jacobian_with<decltype(c)::value>(ws, z, out, jac); });
+  }
 
   template <class Visitor>
   static void dispatch(int capacity, Visitor&& visit) {

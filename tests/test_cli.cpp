@@ -343,6 +343,11 @@ TEST(CliSolve, AResultsMultipliersWarmStartUnlessSwitchedOff) {
     ASSERT_EQ(r.code, 0) << r.err;
     iterations[multipliers ? 0 : 1] =
         dcol::solution::read_json(dir + "/" + name + "/result.json").iterations;
+    // How the solve started is recorded, and values by request are no dropped multipliers.
+    const YAML::Node input = YAML::LoadFile(dir + "/" + name + "/result.json")["input"];
+    EXPECT_EQ(input["start"].as<std::string>(), multipliers ? "values and multipliers" : "values");
+    EXPECT_FALSE(input["start_note"]) << name;
+    EXPECT_THAT(r.out, Not(HasSubstr("multipliers:"))) << name;
   }
   EXPECT_LT(iterations[0], iterations[1] / 2);
   // A null multiplier in the file is an error at its place, not a garbage start.

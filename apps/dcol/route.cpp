@@ -104,7 +104,10 @@ RouteOutcome run_route(const io::ProblemFile& file, const solution::Solution* st
     stage.problem = sf.problem;
     stage.options = sf.solve;
     stage.refinement = sf.refinement;
-    stage.warm_start_multipliers = sf.warm_start_multipliers;
+    // A guess read without its multipliers (guess: {multipliers: false}) starts from values.
+    const bool values_only_guess =
+        i == 0 && start == nullptr && file.start && !file.start_multipliers;
+    stage.warm_start_multipliers = sf.warm_start_multipliers && !values_only_guess;
     // As solve_continuation does for all but the last stage: the checks only for the result.
     const bool last = i + 1 == n;
     stage.options.verify_by_simulation = stage.options.verify_by_simulation && last;

@@ -113,6 +113,9 @@ namespace {
 // Why a previous solution's multipliers cannot be mapped onto this NLP's layout ("" if they can).
 std::string unmappable_multipliers(const Transcription& nlp, const solution::Solution& previous) {
   const transcription::Layout& layout = nlp.layout();
+  bool any = !previous.time_bound_multipliers.empty() || previous.linkage_multipliers.size() > 0;
+  for (const auto& p : previous.phases) any = any || p.costates.cols() > 0;
+  if (!any) return "the previous solution carries no multipliers";
   if (previous.time_bound_multipliers.size() != layout.phases.size()) {
     return "the previous solution has time-bound multipliers for " +
            std::to_string(previous.time_bound_multipliers.size()) + " phases, this problem " +
@@ -164,6 +167,9 @@ nlp::StartPoint warm_start(const Transcription& nlp, const solution::Solution& p
     };
     const int rows = pl.defect_rows_per_interval;
     const bool separated = pl.scheme == Scheme::kHermiteSimpsonSeparated;
+    if (separated && from.interpolation_density.cols() == 0) {
+      add_zeroed(ph, "the interpolation-defect multipliers");
+    }
     for (int k = 0; k < intervals; ++k) {
       const double mid = pl.mesh.midpoint(k);
       lam.segment(pl.defect_row + k * rows, nx) = -at(from.costates, mid);
@@ -302,10 +308,14 @@ solution::Solution solve(const ocp::Problem& problem, const SolveOptions& option
     same_layout = previous.phases[ph].mesh == phases[ph].mesh &&
                   previous.phases[ph].scheme == phases[ph].scheme;
   }
+  // The NLP's own multipliers only when they all fit; else they are mapped like another mesh's.
+  const auto n = nlp.num_variables();
+  const bool multipliers_fit = previous.nlp.bound_lower_multipliers.size() == n &&
+                               previous.nlp.bound_upper_multipliers.size() == n;
   std::string note;
-  if (same_layout && options.warm_start_multipliers && previous.nlp.has_multipliers()) {
+  if (same_layout && options.warm_start_multipliers && multipliers_fit) {
     start = previous.nlp;
-  } else if (same_layout) {
+  } else if (same_layout && !options.warm_start_multipliers) {
     start.x = previous.nlp.x;
   } else if (options.warm_start_multipliers) {
     start = warm_start(nlp, previous, &note);

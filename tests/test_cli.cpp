@@ -343,11 +343,19 @@ TEST(CliSolve, AResultsMultipliersWarmStartUnlessSwitchedOff) {
     ASSERT_EQ(r.code, 0) << r.err;
     iterations[multipliers ? 0 : 1] =
         dcol::solution::read_json(dir + "/" + name + "/result.json").iterations;
-    // How the solve started is recorded, and values by request are no dropped multipliers.
+    // How the solve started is recorded. The coarse solution (compressed Hermite-Simpson) has no
+    // multipliers for the separated scheme's interpolation rows, which is said; values by request
+    // are no dropped multipliers.
     const YAML::Node input = YAML::LoadFile(dir + "/" + name + "/result.json")["input"];
     EXPECT_EQ(input["start"].as<std::string>(), multipliers ? "values and multipliers" : "values");
-    EXPECT_FALSE(input["start_note"]) << name;
-    EXPECT_THAT(r.out, Not(HasSubstr("multipliers:"))) << name;
+    if (multipliers) {
+      EXPECT_THAT(input["start_note"].as<std::string>(),
+                  HasSubstr("phase 1: the interpolation-defect multipliers start at 0"));
+      EXPECT_THAT(r.out, HasSubstr("  multipliers: phase 0: the interpolation-defect"));
+    } else {
+      EXPECT_FALSE(input["start_note"]);
+      EXPECT_THAT(r.out, Not(HasSubstr("multipliers:")));
+    }
   }
   EXPECT_LT(iterations[0], iterations[1] / 2);
   // A null multiplier in the file is an error at its place, not a garbage start.
@@ -854,6 +862,17 @@ TEST(CliSweep, ExitCodeOneUnlessEveryMemberSolves) {
   const YAML::Node ipopt = YAML::LoadFile(dir + "/cli/member_2_2/result.json")["solver"]["ipopt"];
   EXPECT_EQ(ipopt["mu_init"].as<double>(), 1e-4);
   EXPECT_EQ(ipopt["max_iter"].as<int>(), 50);
+  // From a neighbour's values alone (its stage's warm_start_multipliers: false) a member starts
+  // as the stage does, without the barrier start meant for a start at the optimum.
+  const CliRun values_only =
+      solve_file("values", family +
+                               "continuation:\n  - {name: only, warm_start_multipliers: false}\n"
+                               "sweep: {argument: xf, values: [1, 2]}\n");
+  EXPECT_EQ(values_only.code, 0) << values_only.out;
+  const YAML::Node second = YAML::LoadFile(dir + "/values/member_2_2/result.json");
+  EXPECT_FALSE(second["solver"]["ipopt"]["mu_init"]);
+  EXPECT_EQ(second["continuation"]["stages"][0]["start"].as<std::string>(), "values");
+  EXPECT_FALSE(second["continuation"]["stages"][0]["warm_start_multipliers"].as<bool>());
   const CliRun typo = solve_file(
       "typo", family + "sweep: {argument: xf, values: [1, 2], neighbour_ipopt: {max_itr: 0}}\n");
   EXPECT_EQ(typo.code, 2);

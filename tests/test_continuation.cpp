@@ -112,6 +112,11 @@ TEST(WarmStart, SaysHowItStartedAndWhatItCouldNotCarryOver) {
           .has_multipliers());
   EXPECT_EQ(note, without.start_note);
 
+  auto none = no_costates;  // as read from a result without multipliers
+  none.time_bound_multipliers.clear();
+  EXPECT_EQ(dcol::solve(problem, finer, none).start_note,
+            "the previous solution carries no multipliers");
+
   auto no_bound_densities = coarse;
   no_bound_densities.phases[0].bound_lower_density.resize(0, 0);
   const auto partial = dcol::solve(problem, finer, no_bound_densities);

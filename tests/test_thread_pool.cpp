@@ -147,16 +147,30 @@ TEST(ThreadPool, EachThreadDrainsItsOwnBlockBeforeTakingOthers) {
   }
 }
 
-// A thread held up in its first task does not hold up its block: the others take the rest.
+// A thread held up in a task does not hold up its block: the other thread takes the rest. Task
+// 50 (the first of block 1) waits until tasks 51 to 99 are done, which only the other can do.
 TEST(ThreadPool, TheOthersTakeTheBlockOfAThreadHeldUp) {
   dcol::ThreadPool pool(2);
-  const int count = 100;  // block 1: tasks 50 to 99
+  const int count = 100;
   std::vector<std::atomic<int>> thread_of(count);
+  std::atomic<int> rest_done{0};
+  std::atomic<bool> waited_out{false};
   pool.run(count, [&](int i, int thread) {
-    if (i == count / 2) std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    if (i == count / 2) {
+      const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+      while (rest_done.load() < count / 2 - 1) {
+        if (std::chrono::steady_clock::now() > until) {
+          waited_out = true;
+          break;
+        }
+        std::this_thread::sleep_for(std::chrono::microseconds(100));
+      }
+    } else if (i > count / 2) {
+      rest_done.fetch_add(1);
+    }
     thread_of[static_cast<std::size_t>(i)] = thread;
   });
-  // Whichever thread sleeps in task 50, the other runs the rest of block 1 meanwhile.
+  EXPECT_FALSE(waited_out);
   const int sleeper = thread_of[count / 2];
   int taken_by_the_other = 0;
   for (int i = count / 2 + 1; i < count; ++i) taken_by_the_other += thread_of[i] != sleeper;

@@ -82,8 +82,11 @@ void check_solver_options(const io::ProblemFile& file) {
 }
 
 nlp::SolverOptions warm_member_options(const io::Sweep& sweep, const io::StageFile& stage) {
+  // The small barrier start suits a start at a neighbour's optimum with its multipliers; from
+  // values alone (warm_start_multipliers: false) the stage starts as on its route.
+  const bool at_optimum = !stage.refinement && stage.warm_start_multipliers;
   nlp::SolverOptions o =
-      stage.refinement ? stage.solve.solver : neighbour_solver_options(stage.solve.solver);
+      at_optimum ? neighbour_solver_options(stage.solve.solver) : stage.solve.solver;
   for (const auto& [name, value] : sweep.neighbour_ipopt) o.ipopt[name] = value;
   return o;
 }

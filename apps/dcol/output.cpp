@@ -79,6 +79,8 @@ void write_round(io::JsonWriter& w, const refine::RefinementRound& r) {
   w.field("iterations", r.iterations);
   w.field("seconds", r.seconds);
   w.field("status", nlp::to_string(r.status));
+  w.field("start", solution::to_string(r.start));
+  if (!r.start_note.empty()) w.field("start_note", r.start_note);
   w.end_object();
 }
 
@@ -356,7 +358,9 @@ OutputReport write_outputs(const io::ProblemFile& file, const solution::Solution
         w.begin_object();
         w.field("name", sf.name);
         w.field("model", sf.builtin.empty() ? std::string("expressions") : sf.builtin);
-        w.field("warm_start_multipliers", sf.warm_start_multipliers);
+        w.field("warm_start_multipliers", i < route->warm_start_multipliers.size()
+                                              ? route->warm_start_multipliers[i]
+                                              : sf.warm_start_multipliers);
         if (i < route->result.stages.size()) {
           const StageResult& r = route->result.stages[i];
           w.field("start", solution::to_string(r.start));

@@ -21,6 +21,9 @@ std::string round_line(const refine::RefinementRound& r) {
     std::snprintf(buf, sizeof buf, "round %d: %d intervals, NOT solved (%s), %d iterations, %.1f s",
                   r.round, r.intervals, nlp::to_string(r.status), r.iterations, r.seconds);
   }
+  // Round 0's note is the stage's, printed with it; a later round's only here.
+  if (r.round > 0 && !r.start_note.empty())
+    return buf + std::string("\n  multipliers: ") + r.start_note;
   return buf;
 }
 
@@ -149,6 +152,7 @@ RouteOutcome run_route(const io::ProblemFile& file, const solution::Solution* st
       *err << "start: " << from << "\n";
     }
     out.solver_options.push_back(stage.options.solver);
+    out.warm_start_multipliers.push_back(stage.warm_start_multipliers);
     try {
       ContinuationResult one = solve_continuation({stage}, previous);
       out.result.stages.push_back(std::move(one.stages.front()));

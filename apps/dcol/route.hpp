@@ -24,7 +24,8 @@ struct RouteOutcome {
   ContinuationResult result;
   // The solver options each stage ran with (a seeded stage's include the seeder's).
   std::vector<nlp::SolverOptions> solver_options;
-  std::string start;  // how the first stage started, in words
+  std::vector<bool> warm_start_multipliers;  // per stage run, as used
+  std::string start;                         // how the first stage started, in words
   bool seeded = false;
   int failed_stage = -1;         // the index of the stage that failed, or -1
   std::string evaluation_error;  // the message when a stage threw an EvaluationError

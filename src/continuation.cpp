@@ -49,15 +49,11 @@ ContinuationResult solve_continuation(const std::vector<ContinuationStage>& stag
               : refine::solve_with_refinement(stage.problem, options, *stage.refinement);
       r.solution = std::move(rr.solution);
       r.refinement = std::move(rr.history);
-      r.start = r.refinement.front().start;
-      r.start_note = r.refinement.front().start_note;
       r.refinement_stop = rr.stop_reason;
       if (!last) r.solution.simulation = {};
     } else {
       r.solution =
           previous ? solve(stage.problem, options, *previous) : solve(stage.problem, options);
-      r.start = r.solution.start;
-      r.start_note = r.solution.start_note;
     }
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     result.stages.push_back(std::move(r));

@@ -143,9 +143,12 @@ nlp::StartPoint warm_start(const Transcription& nlp, const solution::Solution& p
   nlp::StartPoint start;
   start.x = interpolate_start(nlp, previous);
   if (!zeroed.empty()) return start;
-  auto add_zeroed = [&zeroed](std::size_t ph, const std::string& what) {
-    zeroed += (zeroed.empty() ? "" : "; ") + std::string("phase ") + std::to_string(ph) + ": " +
-              what + " start at 0 (the previous solution has none for these rows)";
+  auto add_zeroed = [&zeroed](const std::string& what) {
+    zeroed += (zeroed.empty() ? "" : "; ") + what;
+  };
+  auto add_zeroed_rows = [&add_zeroed](std::size_t ph, const std::string& what) {
+    add_zeroed("phase " + std::to_string(ph) + ": " + what +
+               " start at 0 (the previous solution has none for these rows)");
   };
   const transcription::Layout& layout = nlp.layout();
   const int n = nlp.num_variables();
@@ -168,7 +171,7 @@ nlp::StartPoint warm_start(const Transcription& nlp, const solution::Solution& p
     const int rows = pl.defect_rows_per_interval;
     const bool separated = pl.scheme == Scheme::kHermiteSimpsonSeparated;
     if (separated && from.interpolation_density.cols() == 0) {
-      add_zeroed(ph, "the interpolation-defect multipliers");
+      add_zeroed_rows(ph, "the interpolation-defect multipliers");
     }
     for (int k = 0; k < intervals; ++k) {
       const double mid = pl.mesh.midpoint(k);
@@ -181,8 +184,8 @@ nlp::StartPoint warm_start(const Transcription& nlp, const solution::Solution& p
     const int np_out = pl.path_rows_per_point;
     const bool path_mapped = np_out > 0 && from.path_multipliers.rows() == np_out;
     const bool bounds_mapped = from.bound_lower_density.rows() == nx + nu;
-    if (np_out > 0 && !path_mapped) add_zeroed(ph, "the path-constraint multipliers");
-    if (!bounds_mapped) add_zeroed(ph, "the bound multipliers of states and controls");
+    if (np_out > 0 && !path_mapped) add_zeroed_rows(ph, "the path-constraint multipliers");
+    if (!bounds_mapped) add_zeroed_rows(ph, "the bound multipliers of states and controls");
     auto set_point = [&](int var, int path_row, double tau, double weight) {
       const double w = T * weight;
       if (path_mapped) lam.segment(path_row, np_out) = at(from.path_multipliers, tau) * w;
@@ -203,7 +206,7 @@ nlp::StartPoint warm_start(const Transcription& nlp, const solution::Solution& p
     if (from.boundary_multipliers.size() == boundary) {
       lam.segment(pl.boundary_row, boundary) = from.boundary_multipliers;
     } else if (boundary > 0) {
-      add_zeroed(ph, "the boundary-condition multipliers");
+      add_zeroed_rows(ph, "the boundary-condition multipliers");
     }
     const Eigen::Vector4d& z = previous.time_bound_multipliers[ph];
     if (pl.t0 >= 0) {
@@ -222,10 +225,9 @@ nlp::StartPoint warm_start(const Transcription& nlp, const solution::Solution& p
     start.bound_upper_multipliers.segment(layout.parameter, layout.num_parameters) =
         previous.parameter_upper_multipliers;
   } else if (layout.num_parameters > 0) {
-    zeroed += (zeroed.empty() ? "" : "; ") +
-              std::string("the parameters' bound multipliers start at 0 (the previous solution ") +
-              "has " + std::to_string(previous.parameter_lower_multipliers.size()) +
-              ", this problem " + std::to_string(layout.num_parameters) + " parameters)";
+    add_zeroed("the parameters' bound multipliers start at 0 (the previous solution has " +
+               std::to_string(previous.parameter_lower_multipliers.size()) + ", this problem " +
+               std::to_string(layout.num_parameters) + " parameters)");
   }
   if (note != nullptr) *note = zeroed;
   return start;
@@ -321,9 +323,6 @@ solution::Solution solve(const ocp::Problem& problem, const SolveOptions& option
     start = warm_start(nlp, previous, &note);
   } else {
     start.x = interpolate_start(nlp, previous);
-  }
-  if (options.warm_start_multipliers && !start.has_multipliers() && note.empty()) {
-    note = "the previous solution carries no multipliers";
   }
   solution::Solution s = run(nlp, options, start, seconds_since(t0));
   s.start = start.has_multipliers() ? solution::StartKind::kValuesAndMultipliers

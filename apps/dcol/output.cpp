@@ -265,8 +265,8 @@ OutputReport write_outputs(const io::ProblemFile& file, const solution::Solution
     }
     if (route != nullptr && !route->result.stages.empty()) {
       const StageResult& first = route->result.stages.front();
-      w.field("start", solution::to_string(first.start));
-      if (!first.start_note.empty()) w.field("start_note", first.start_note);
+      w.field("start", solution::to_string(first.start()));
+      if (!first.start_note().empty()) w.field("start_note", first.start_note());
     }
     w.end_object();
   });
@@ -363,8 +363,8 @@ OutputReport write_outputs(const io::ProblemFile& file, const solution::Solution
                                               : sf.warm_start_multipliers);
         if (i < route->result.stages.size()) {
           const StageResult& r = route->result.stages[i];
-          w.field("start", solution::to_string(r.start));
-          if (!r.start_note.empty()) w.field("start_note", r.start_note);
+          w.field("start", solution::to_string(r.start()));
+          if (!r.start_note().empty()) w.field("start_note", r.start_note());
           w.field("status", nlp::to_string(r.solution.status));
           w.field("succeeded", r.solution.succeeded());
           w.field("objective", r.solution.objective);

@@ -164,9 +164,9 @@ RouteOutcome run_route(const io::ProblemFile& file, const solution::Solution* st
     }
     const StageResult& r = out.result.stages.back();
     const solution::Solution& s = r.solution;
-    if (err != nullptr && !r.start_note.empty()) {
+    if (err != nullptr && !r.start_note().empty()) {
       *err << (announce ? "stage '" + sf.name + "': " : std::string())
-           << "multipliers: " << r.start_note << "\n";
+           << "multipliers: " << r.start_note() << "\n";
     }
     const int iterations = stage_iterations(r);
     if (!r.refinement.empty() && err != nullptr) {

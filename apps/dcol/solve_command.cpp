@@ -180,7 +180,7 @@ int solve_command(const SolveArgs& given, std::ostream& out, std::ostream& err) 
         out << " in " << r.refinement.size() << " refinement rounds (" << r.refinement_stop << ")";
       }
       out << ", " << format_number(r.seconds, 3) << " s\n";
-      if (!r.start_note.empty()) out << "    multipliers: " << r.start_note << "\n";
+      if (!r.start_note().empty()) out << "    multipliers: " << r.start_note() << "\n";
     }
     if (!route.succeeded()) out << "  " << route.result.message << "\n";
   } else if (refined) {
@@ -191,8 +191,8 @@ int solve_command(const SolveArgs& given, std::ostream& out, std::ostream& err) 
         << (r.refinement.size() == 1 ? " round" : " rounds") << ", " << intervals << " intervals\n";
   }
   if (!file.continuation && !route.result.stages.empty() &&
-      !route.result.stages.front().start_note.empty()) {
-    out << "  multipliers: " << route.result.stages.front().start_note << "\n";
+      !route.result.stages.front().start_note().empty()) {
+    out << "  multipliers: " << route.result.stages.front().start_note() << "\n";
   }
   if (!solution.succeeded() && solution.message != status) {
     out << "  " << solution.message << "\n";

@@ -32,9 +32,13 @@ struct StageResult {
   std::vector<refine::RefinementRound> refinement;  // empty without refinement
   std::string refinement_stop;
   double seconds = 0.0;
-  // How the stage's (first) solve started, from its solution or its first refinement round.
-  solution::StartKind start = solution::StartKind::kGuess;
-  std::string start_note;
+  // How the stage's (first) solve started: its solution's record, or its first round's.
+  solution::StartKind start() const {
+    return refinement.empty() ? solution.start : refinement.front().start;
+  }
+  const std::string& start_note() const {
+    return refinement.empty() ? solution.start_note : refinement.front().start_note;
+  }
 };
 
 struct ContinuationResult {

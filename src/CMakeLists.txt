@@ -4,6 +4,7 @@ configure_file(${PROJECT_SOURCE_DIR}/cmake/version.hpp.in
 add_library(dcol SHARED
   nlp/ipopt_solver.cpp
   linalg/sparse_ldlt.cpp
+  linalg/kkt_forecast.cpp
   ad/tape_program.cpp
   ad/compiled_tape.cpp
   seed/axis_return.cpp

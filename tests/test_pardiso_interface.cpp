@@ -4,7 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <vector>
+
+#include "dcol/core/thread_pool.hpp"
+#include "dcol/linalg/kkt_forecast.hpp"
 
 namespace {
 
@@ -104,6 +108,128 @@ TEST_F(PardisoInterface, SingularNaNAndMisuseAreErrors) {
   int wrong_type = 11, error = 0;
   init_(pt_, &wrong_type, &solver_, iparm_, dparm_, &error);
   EXPECT_NE(error, 0) << "only real symmetric indefinite matrices (mtype -2)";
+}
+
+// A tridiagonal system of 20 000 rows, diagonal 3, -3, 3, ... and 1 beside it: big enough that
+// its factorisation outlasts the other thread's start, so that the factorisation ahead has the
+// other thread to run on.
+struct Chain {
+  int n = 20000;
+  std::vector<int> ia, ja;
+  std::vector<double> a;
+  Chain() {
+    for (int i = 0; i < n; ++i) {
+      ia.push_back(static_cast<int>(ja.size()) + 1);
+      ja.push_back(i + 1);
+      a.push_back(i % 2 == 0 ? 3.0 : -3.0);
+      if (i + 1 < n) {
+        ja.push_back(i + 2);
+        a.push_back(1.0);
+      }
+    }
+    ia.push_back(static_cast<int>(ja.size()) + 1);
+  }
+  // The diagonal entries' positions in `a`.
+  int diagonal(int i) const { return ia[i] - 1; }
+  // A x for the values `v` of the same pattern.
+  std::vector<double> times(const std::vector<double>& v, const std::vector<double>& x) const {
+    std::vector<double> y(n, 0.0);
+    for (int i = 0; i < n; ++i) {
+      for (int k = ia[i] - 1; k < ia[i + 1] - 1; ++k) {
+        const int j = ja[k] - 1;
+        y[i] += v[k] * x[j];
+        if (j != i) y[j] += v[k] * x[i];
+      }
+    }
+    return y;
+  }
+};
+
+// With a forecast posted: the first system of an iteration after one with a shift is factorised
+// together with its shifted copy; the next request takes that factorisation if its values are the
+// copy's (up to rounding in the shifted diagonal), and factorises its own values otherwise.
+TEST_F(PardisoInterface, FactorisesTheForecastShiftedSystemAheadAndUsesItOnlyForThatSystem) {
+  const Chain c;
+  m_.n = c.n;
+  m_.ia = c.ia;
+  m_.ja = c.ja;
+  m_.a = c.a;
+  dcol::ThreadPool pool(2);
+  dcol::linalg::KktForecast forecast;
+  forecast.pool = &pool;
+  forecast.system_size = c.n;
+  forecast.shifted_rows = c.n / 2;
+  forecast.last_iteration_shift = 0.3;
+  const dcol::linalg::KktForecastScope scope(&forecast);
+  const double shift = forecast.next_shift();
+  ASSERT_DOUBLE_EQ(shift, 0.1);
+  ASSERT_EQ(run(11, nullptr, 0), 0);
+
+  // `values` with the shifted diagonal moved by `ulps` units in the last place from a + shift.
+  auto shifted = [&](int ulps) {
+    std::vector<double> v = c.a;
+    for (int i = 0; i < forecast.shifted_rows; ++i) {
+      double& d = v[c.diagonal(i)];
+      d += shift;
+      for (int k = 0; k < ulps; ++k) d = std::nextafter(d, 10.0);
+    }
+    return v;
+  };
+  // Factorises `values` and checks the solve of A x = A (1, 2, 3, ...).
+  auto factorise_and_solve = [&](const std::vector<double>& values) {
+    ASSERT_EQ(run(22, nullptr, 0, values.data()), 0);
+    std::vector<double> x(c.n);
+    for (int i = 0; i < c.n; ++i) x[i] = 1.0 + i % 7;
+    std::vector<double> b = c.times(values, x);
+    ASSERT_EQ(run(33, b.data(), 1, values.data()), 0);
+    double worst = 0.0;
+    for (int i = 0; i < c.n; ++i) worst = std::max(worst, std::abs(b[i] - x[i]));
+    EXPECT_LT(worst, 1e-10);
+  };
+  // One iteration: its first system; false when the other thread did not take the work ahead.
+  auto first_system = [&]() {
+    ++forecast.iteration;
+    const long before = forecast.factorised_ahead;
+    factorise_and_solve(c.a);
+    return forecast.factorised_ahead == before + 1;
+  };
+  auto first_system_ahead = [&]() {
+    for (int attempt = 0; attempt < 100; ++attempt) {
+      if (first_system()) return true;
+    }
+    return false;
+  };
+
+  ASSERT_TRUE(first_system_ahead()) << "the other thread never took the factorisation ahead";
+  factorise_and_solve(shifted(0));
+  EXPECT_EQ(forecast.used, 1);
+
+  ASSERT_TRUE(first_system_ahead());
+  factorise_and_solve(shifted(64));  // Ipopt's rounding of the shifted diagonal
+  EXPECT_EQ(forecast.used, 2);
+
+  ASSERT_TRUE(first_system_ahead());
+  factorise_and_solve(shifted(4096));  // another shift
+  EXPECT_EQ(forecast.used, 2);
+
+  ASSERT_TRUE(first_system_ahead());
+  std::vector<double> other = shifted(0);
+  other[c.diagonal(c.n - 1)] += 0.5;  // a row outside the shifted ones
+  factorise_and_solve(other);
+  EXPECT_EQ(forecast.used, 2);
+
+  // A second request in the same iteration, a last iteration without a shift, or a system of
+  // another size is not factorised ahead.
+  ASSERT_TRUE(first_system_ahead());
+  const long ahead = forecast.factorised_ahead;
+  factorise_and_solve(shifted(4096));
+  forecast.last_iteration_shift = 0.0;
+  EXPECT_FALSE(first_system());
+  forecast.last_iteration_shift = 0.3;
+  forecast.system_size = c.n + 1;
+  EXPECT_FALSE(first_system());
+  EXPECT_EQ(forecast.factorised_ahead, ahead);
+  EXPECT_EQ(forecast.used, 2);
 }
 
 }  // namespace

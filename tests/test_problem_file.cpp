@@ -392,6 +392,7 @@ TEST(ProblemFile, SolverAndOutputOptions) {
       "  max_iterations: 50\n"
       "  hessian: limited-memory\n"
       "  linear_solver: mumps\n"
+      "  factorise_ahead: false\n"
       "  ipopt: {print_frequency_iter: 2, bound_push: 0.001, mu_strategy: adaptive}\n"
       "output: {folder: out/here, plots: [controls], samples_per_interval: 3}\n",
       "/some/dir/p.yaml");
@@ -403,10 +404,14 @@ TEST(ProblemFile, SolverAndOutputOptions) {
             dcol::nlp::LinearSolver::kLdlt);
   EXPECT_THAT(first_line(error_of("model: bryson_denham\nsolver: {linear_solver: ma27}\n")),
               HasSubstr("'linear_solver' of 'solver' must be mumps or ldlt, got 'ma27'"));
+  EXPECT_FALSE(f.solve.solver.factorise_ahead);
+  EXPECT_TRUE(parse("model: bryson_denham\n", "a/b.yaml").solve.solver.factorise_ahead);
+  EXPECT_THAT(first_line(error_of("model: bryson_denham\nsolver: {factorise_ahead: maybe}\n")),
+              HasSubstr("'factorise_ahead' of 'solver'"));
   EXPECT_EQ(std::get<int>(f.solve.solver.ipopt.at("print_frequency_iter")), 2);
   EXPECT_EQ(std::get<double>(f.solve.solver.ipopt.at("bound_push")), 0.001);
   EXPECT_EQ(std::get<std::string>(f.solve.solver.ipopt.at("mu_strategy")), "adaptive");
-  EXPECT_EQ(f.key_locations.at("solver.ipopt.bound_push").str(), "/some/dir/p.yaml:7:48");
+  EXPECT_EQ(f.key_locations.at("solver.ipopt.bound_push").str(), "/some/dir/p.yaml:8:48");
   EXPECT_EQ(f.output.folder, "/some/dir/out/here");
   EXPECT_FALSE(f.output.plot_states);
   EXPECT_TRUE(f.output.plot_controls);

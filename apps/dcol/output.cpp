@@ -322,6 +322,7 @@ OutputReport write_outputs(const io::ProblemFile& file, const solution::Solution
     w.field("max_iterations", s.max_iterations);
     w.field("hessian", s.exact_hessian ? "exact" : "limited-memory");
     w.field("linear_solver", nlp::to_string(s.linear_solver));
+    w.field("factorise_ahead", s.factorise_ahead);
     w.key("ipopt").begin_object();
     for (const auto& [name, value] : s.ipopt) {
       w.key(name);

@@ -43,7 +43,9 @@ void describe_stage(const io::StageFile& stage, std::ostream& err) {
   const nlp::SolverOptions& s = stage.solve.solver;
   err << "  solver: tolerance " << format_number(s.tolerance) << ", at most " << s.max_iterations
       << " iterations, " << (s.exact_hessian ? "exact" : "limited-memory") << " Hessian, "
-      << nlp::to_string(s.linear_solver);
+      << nlp::to_string(s.linear_solver)
+      << (s.factorise_ahead && s.linear_solver == nlp::LinearSolver::kLdlt ? " (factorising ahead)"
+                                                                           : "");
   for (const auto& [name, value] : s.ipopt) {
     err << ", " << name << " = ";
     std::visit([&err](const auto& v) { err << v; }, value);

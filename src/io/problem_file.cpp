@@ -120,7 +120,8 @@ const std::vector<std::string> kGuessKeys = {"from", "multipliers", "phases"};
 const std::vector<std::string> kPhaseGuessKeys = {"time", "states", "controls"};
 const std::vector<std::string> kSolverKeys = {
     "tolerance", "constraint_tolerance", "max_iterations", "max_cpu_seconds",
-    "hessian",   "user_scaling",         "linear_solver",  "ipopt"};
+    "hessian",   "user_scaling",         "linear_solver",  "factorise_ahead",
+    "ipopt"};
 const std::vector<std::string> kOutputKeys = {"folder", "plots", "plot_format",
                                               "samples_per_interval"};
 const std::vector<std::string> kPlotFormats = {"svg", "png"};
@@ -1574,6 +1575,9 @@ class Parser {
                                      s + "'" + suggestion(s, {"mumps", "ldlt"}));
       }
       o.linear_solver = nlp::linear_solver_from_string(s);
+    }
+    if (n["factorise_ahead"]) {
+      o.factorise_ahead = boolean(n["factorise_ahead"], "'factorise_ahead' of " + what);
     }
     if (n["ipopt"]) ipopt_options(n["ipopt"], "'ipopt' of " + what, "solver.ipopt.", o.ipopt);
   }

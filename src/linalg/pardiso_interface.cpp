@@ -6,19 +6,39 @@
 // Ipopt passes the upper triangle by rows, 1-based, diagonal included; phase 11 analyses,
 // 22 factorises (inertia in iparm[21] and iparm[22]), 33 solves, -1 releases. Error -4 reports a
 // singular matrix, which makes Ipopt regularise it; -1 a NaN or an infinity, which stops it.
+//
+// When the solver posts a forecast (linalg/kkt_forecast.hpp), the first system of an iteration
+// after one that needed an inertia correction is factorised together with the shifted system
+// Ipopt will ask for next if its inertia is wrong, that one on another thread of the problem's
+// pool; the next request then takes it if it is that system.
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <exception>
+#include <limits>
+#include <utility>
 #include <vector>
 
+#include "dcol/core/thread_pool.hpp"
+#include "dcol/linalg/kkt_forecast.hpp"
 #include "dcol/linalg/sparse_ldlt.hpp"
 
 namespace {
 
+using dcol::linalg::KktForecast;
+using dcol::linalg::SparseLdlt;
+
 struct Handle {
-  dcol::linalg::SparseLdlt solver;
+  SparseLdlt solver;
   std::vector<int> start, index;
   bool factorised = false;
+
+  SparseLdlt ahead;              // the factorisation of `forecast`, when ahead_ready
+  std::vector<double> forecast;  // the values of the system factorised ahead
+  std::vector<char> shifted;     // per entry: a diagonal entry of a shifted row
+  int shifted_rows = -1;         // the forecast's rows that `shifted` was made for
+  long forecast_iteration = -1;  // the solver's iteration that was factorised ahead
+  bool ahead_ready = false;
 };
 
 constexpr int kSymmetricIndefinite = -2;
@@ -37,6 +57,86 @@ void analyse(Handle& h, int n, const int* ia, const int* ja) {
   for (int i = 0; i <= n; ++i) h.start[i] = ia[i] - 1;
   for (int k = 0; k < nnz; ++k) h.index[k] = ja[k] - 1;
   h.solver.analyse(n, h.start.data(), h.index.data());
+  h.ahead = h.solver;
+  h.ahead_ready = false;
+  h.shifted_rows = -1;
+  h.forecast_iteration = -1;
+}
+
+// Marks the diagonal entries of rows [0, rows); false when one of them is not stored.
+bool mark_shifted(Handle& h, int rows) {
+  h.shifted_rows = rows;
+  h.shifted.assign(h.index.size(), 0);
+  for (int i = 0; i < rows; ++i) {
+    int k = h.start[i];
+    while (k < h.start[i + 1] && h.index[k] != i) ++k;
+    if (k == h.start[i + 1]) {
+      h.shifted.clear();
+      return false;
+    }
+    h.shifted[k] = 1;
+  }
+  return true;
+}
+
+// Whether `values` is the system factorised ahead. Every entry must be the same except the
+// shifted diagonal ones: Ipopt sums them as W + (D + shift) and the forecast as (W + D) + shift,
+// which round differently, relative to |W| and |D| when they nearly cancel rather than to the sum
+// (up to 83 units in the last place on the shuttle problems). 128 units are accepted, far below
+// the backward error of a factorisation with threshold pivoting.
+bool is_forecast(const Handle& h, const double* values) {
+  constexpr double kUlps = 128.0 * std::numeric_limits<double>::epsilon();
+  const std::size_t nnz = h.forecast.size();
+  for (std::size_t k = 0; k < nnz; ++k) {
+    const double a = values[k], b = h.forecast[k];
+    if (a == b) continue;
+    if (!h.shifted[k] || !(std::abs(a - b) <= kUlps * std::max(std::abs(a), std::abs(b)))) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// Factorises `values`; with a forecast, also the system the solver will ask for next.
+SparseLdlt::Status factorise(Handle& h, int n, const double* values) {
+  KktForecast* forecast = dcol::linalg::current_kkt_forecast();
+  if (h.ahead_ready) {
+    h.ahead_ready = false;
+    if (is_forecast(h, values)) {
+      std::swap(h.solver, h.ahead);
+      if (forecast != nullptr) ++forecast->used;
+      return SparseLdlt::Status::kSuccess;
+    }
+  }
+  const bool ahead =
+      forecast != nullptr && forecast->pool != nullptr && forecast->pool->size() > 1 &&
+      n == forecast->system_size && forecast->last_iteration_shift > 0.0 &&
+      forecast->iteration != h.forecast_iteration &&
+      (h.shifted_rows == forecast->shifted_rows || mark_shifted(h, forecast->shifted_rows)) &&
+      !h.shifted.empty();
+  if (!ahead) return h.solver.factorise(values);
+  h.forecast_iteration = forecast->iteration;
+  h.forecast.assign(values, values + h.index.size());
+  const double shift = forecast->next_shift();
+  for (std::size_t k = 0; k < h.forecast.size(); ++k) {
+    if (h.shifted[k]) h.forecast[k] += shift;
+  }
+  SparseLdlt::Status status = SparseLdlt::Status::kNotAnalysed;
+  SparseLdlt::Status ahead_status = SparseLdlt::Status::kNotAnalysed;
+  // Only another thread factorises ahead: when the caller takes the second task (the other
+  // thread was asleep), it skips it instead of doubling its own work.
+  forecast->pool->run(2, [&](int task, int thread) {
+    if (task == 0) {
+      status = h.solver.factorise(values);
+    } else if (thread != 0) {
+      ahead_status = h.ahead.factorise(h.forecast.data());
+    }
+  });
+  if (ahead_status == SparseLdlt::Status::kSuccess) {
+    h.ahead_ready = true;
+    ++forecast->factorised_ahead;
+  }
+  return status;
 }
 
 }  // namespace
@@ -81,7 +181,7 @@ void pardiso(void** pt, const int* /*maxfct*/, const int* /*mnum*/, const int* m
       return;
     }
     if (p == 12 || p == 13 || p / 10 == 2) {
-      const auto status = h->solver.factorise(a);
+      const auto status = factorise(*h, *n, a);
       if (status != dcol::linalg::SparseLdlt::Status::kSuccess) {
         h->factorised = false;
         *error =

@@ -12,6 +12,7 @@
 #include <IpTNLP.hpp>
 
 #include "dcol/core/error.hpp"
+#include "dcol/linalg/kkt_forecast.hpp"
 #include "dcol/nlp/solver.hpp"
 
 namespace dcol::nlp {
@@ -92,12 +93,13 @@ double seconds_since(Clock::time_point start) {
 class TnlpAdapter : public Ipopt::TNLP {
  public:
   TnlpAdapter(Problem& problem, const StartPoint& start, const IterationCallback& callback,
-              bool use_scaling, SolveResult& result)
+              bool use_scaling, SolveResult& result, linalg::KktForecast* forecast)
       : problem_(problem),
         start_(start),
         callback_(callback),
         use_scaling_(use_scaling),
-        result_(result) {}
+        result_(result),
+        forecast_(forecast) {}
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
                     Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override {
@@ -176,11 +178,16 @@ class TnlpAdapter : public Ipopt::TNLP {
 
   bool intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index iter, Ipopt::Number obj_value,
                              Ipopt::Number inf_pr, Ipopt::Number inf_du, Ipopt::Number mu,
-                             Ipopt::Number d_norm, Ipopt::Number, Ipopt::Number, Ipopt::Number,
-                             Ipopt::Index, const Ipopt::IpoptData*,
+                             Ipopt::Number d_norm, Ipopt::Number regularization_size, Ipopt::Number,
+                             Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
     result_.primal_infeasibility = inf_pr;
     result_.dual_infeasibility = inf_du;
+    // The restoration phase solves other systems, with a perturbation state of their own.
+    if (forecast_ != nullptr && mode == Ipopt::RegularMode) {
+      ++forecast_->iteration;
+      forecast_->last_iteration_shift = regularization_size;
+    }
     if (!callback_) return true;
     return guarded([&] {
       IterationInfo info;
@@ -254,6 +261,7 @@ class TnlpAdapter : public Ipopt::TNLP {
   const IterationCallback& callback_;
   bool use_scaling_;
   SolveResult& result_;
+  linalg::KktForecast* forecast_;
   double evaluation_seconds_ = 0.0;
   std::string failure_;
   bool exception_caught_ = false;
@@ -358,6 +366,29 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> configured_application(const SolverOpti
   return app;
 }
 
+// The layout of Ipopt's augmented systems for `problem`: variables with equal bounds become
+// parameters (fixed_variable_treatment make_parameter, the default), and each inequality gets a
+// slack; rows are ordered variables, slacks, equalities, inequalities, and the inertia
+// correction shifts the first two groups.
+linalg::KktForecast kkt_forecast(Problem& problem, const Ipopt::OptionsList& options) {
+  linalg::KktForecast forecast;
+  forecast.pool = problem.thread_pool();
+  if (forecast.pool == nullptr) return forecast;
+  const int n = problem.num_variables(), m = problem.num_constraints();
+  VectorXd xl(n), xu(n), gl(m), gu(m);
+  problem.bounds(xl, xu, gl, gu);
+  const int free_variables = static_cast<int>((xl.array() != xu.array()).count());
+  const int inequalities = static_cast<int>((gl.array() != gu.array()).count());
+  forecast.shifted_rows = free_variables + inequalities;
+  forecast.system_size = forecast.shifted_rows + m;
+  std::string treatment;
+  options.GetStringValue("fixed_variable_treatment", treatment, "");
+  options.GetNumericValue("perturb_dec_fact", forecast.decrease, "");
+  options.GetNumericValue("min_hessian_perturbation", forecast.min_shift, "");
+  if (treatment != "make_parameter") forecast.pool = nullptr;
+  return forecast;
+}
+
 }  // namespace
 
 IpoptSolver::IpoptSolver(SolverOptions options) : options_(std::move(options)) {}
@@ -382,10 +413,22 @@ SolveResult IpoptSolver::solve(Problem& problem, const StartPoint& start) const 
   const Ipopt::SmartPtr<Ipopt::IpoptApplication> app = configured_application(options_, warm);
 
   SolveResult result;
+  linalg::KktForecast forecast = kkt_forecast(problem, *app->Options());
+  linalg::KktForecast* posted = options_.factorise_ahead &&
+                                        options_.linear_solver == LinearSolver::kLdlt &&
+                                        forecast.pool != nullptr
+                                    ? &forecast
+                                    : nullptr;
   Ipopt::SmartPtr<TnlpAdapter> tnlp =
-      new TnlpAdapter(problem, start, callback_, options_.user_scaling, result);
+      new TnlpAdapter(problem, start, callback_, options_.user_scaling, result, posted);
   const auto t0 = Clock::now();
-  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(tnlp);
+  Ipopt::ApplicationReturnStatus status;
+  {
+    const linalg::KktForecastScope scope(posted);
+    status = app->OptimizeTNLP(tnlp);
+  }
+  result.factorised_ahead = forecast.factorised_ahead;
+  result.factorised_ahead_used = forecast.used;
   result.wall_seconds = seconds_since(t0);
   result.evaluation_seconds = tnlp->evaluation_seconds();
   result.solver_seconds = result.wall_seconds - result.evaluation_seconds;

@@ -161,6 +161,7 @@ class Transcription::Impl {
 
   void set_threads(int threads);
   int threads() const { return pool_ ? pool_->size() : 1; }
+  ThreadPool* pool() { return pool_.get(); }
 
  private:
   struct Instance {
@@ -1679,6 +1680,9 @@ void Transcription::set_threads(int threads) {
 }
 int Transcription::threads() const {
   return impl_->threads();
+}
+ThreadPool* Transcription::thread_pool() {
+  return impl_->pool();
 }
 
 const ocp::Problem& Transcription::problem() const {

@@ -8,6 +8,10 @@
 #include "dcol/core/sparsity.hpp"
 #include "dcol/core/types.hpp"
 
+namespace dcol {
+class ThreadPool;
+}
+
 namespace dcol::nlp {
 
 class Problem {
@@ -39,6 +43,10 @@ class Problem {
     (void)g_scale;
     return false;
   }
+
+  // The threads the problem evaluates in, if it has more than its caller's; the solver may use
+  // them between evaluations (never during one).
+  virtual ThreadPool* thread_pool() { return nullptr; }
 };
 
 }  // namespace dcol::nlp

@@ -54,6 +54,10 @@ struct SolverOptions {
   // The KKT systems' solver: kLdlt (dcol's SparseLdlt, given to Ipopt through its loadable
   // Pardiso interface; faster on collocation grids' small fronts) or kMumps.
   LinearSolver linear_solver = LinearSolver::kLdlt;
+  // With kLdlt and a problem that evaluates in two threads or more: after an iteration that
+  // needed an inertia correction, factorise the next iteration's corrected system on another
+  // thread while the uncorrected one is factorised (linalg/kkt_forecast.hpp).
+  bool factorise_ahead = true;
   // Any further Ipopt option by name; the value's type selects the setter.
   IpoptOptions ipopt;
 };
@@ -93,6 +97,9 @@ struct SolveResult {
   double dual_infeasibility = 0.0;
   StartPoint solution;   // x and multipliers: a warm start for the next solve
   VectorXd constraints;  // g(x)
+  // KKT systems factorised ahead (SolverOptions::factorise_ahead), and those of them used.
+  long factorised_ahead = 0;
+  long factorised_ahead_used = 0;
 };
 
 class IpoptSolver {

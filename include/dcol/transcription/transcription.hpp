@@ -93,6 +93,7 @@ class Transcription final : public nlp::Problem {
   const std::string& last_error() const override;
   bool scaling(double& objective_scale, Eigen::Ref<VectorXd> x_scale,
                Eigen::Ref<VectorXd> g_scale) const override;
+  ThreadPool* thread_pool() override;
 
   // Dynamics f at a phase's point given absolute time, from the NLP vector: used by solutions.
   void eval_dynamics(int phase, const double* x, const double* u, const double* p, double t,

@@ -105,8 +105,10 @@ TEST_F(PardisoInterface, SingularNaNAndMisuseAreErrors) {
   EXPECT_EQ(run(22, nullptr, 0, with_nan.data()), -1);
   EXPECT_EQ(run(22, nullptr, 0), 0);
   EXPECT_EQ(run(33, b.data(), 1), 0);
+  // On a handle of its own: initialising clears the handle, which would lose this one's solver.
+  void* other[64] = {};
   int wrong_type = 11, error = 0;
-  init_(pt_, &wrong_type, &solver_, iparm_, dparm_, &error);
+  init_(other, &wrong_type, &solver_, iparm_, dparm_, &error);
   EXPECT_NE(error, 0) << "only real symmetric indefinite matrices (mtype -2)";
 }
 

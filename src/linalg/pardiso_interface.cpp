@@ -57,7 +57,8 @@ void analyse(Handle& h, int n, const int* ia, const int* ja) {
   for (int i = 0; i <= n; ++i) h.start[i] = ia[i] - 1;
   for (int k = 0; k < nnz; ++k) h.index[k] = ja[k] - 1;
   h.solver.analyse(n, h.start.data(), h.index.data());
-  h.ahead = h.solver;
+  // A second analysed solver only where systems may be factorised ahead.
+  h.ahead = dcol::linalg::current_kkt_forecast() != nullptr ? h.solver : SparseLdlt();
   h.ahead_ready = false;
   h.shifted_rows = -1;
   h.forecast_iteration = -1;

@@ -1,16 +1,10 @@
 include(GoogleTest)
 
-# One test executable per component: tests/test_<name>.cpp, with further SOURCES. SERIAL: its
-# tests need both cores to themselves (ctest runs nothing beside them).
+# One test executable per component: tests/test_<name>.cpp.
 function(dcol_add_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "SERIAL" "" "")
-  add_executable(test_${name} test_${name}.cpp ${arg_UNPARSED_ARGUMENTS})
+  add_executable(test_${name} test_${name}.cpp ${ARGN})
   target_link_libraries(test_${name} PRIVATE dcol dcol_warnings GTest::gtest_main GTest::gmock)
-  set(serial FALSE)
-  if(arg_SERIAL)
-    set(serial TRUE)
-  endif()
-  gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 RUN_SERIAL ${serial})
+  gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   add_dependencies(test_${name} dcol_pardiso)
 endfunction()
 
@@ -35,7 +29,7 @@ target_compile_definitions(test_compiled_tape PRIVATE DCOL_SOURCE_DIR="${PROJECT
 dcol_add_test(thread_pool)
 dcol_add_test(sparse_ldlt)
 dcol_add_test(pardiso_interface)
-dcol_add_test(factorise_ahead SERIAL)
+dcol_add_test(factorise_ahead)
 target_compile_definitions(test_pardiso_interface PRIVATE
                            DCOL_PARDISO_LIBRARY="$<TARGET_FILE:dcol_pardiso>")
 target_link_libraries(test_pardiso_interface PRIVATE ${CMAKE_DL_LIBS})

@@ -1,6 +1,5 @@
-// Factorising the KKT systems Ipopt will ask for next on the problem's second thread
-// (nlp::SolverOptions::factorise_ahead, linalg/kkt_forecast.hpp), seen from a whole solve. The
-// other thread must be free to take that work, so ctest runs these tests alone.
+// Predicting the KKT systems Ipopt will ask for next and factorising them on the problem's second
+// thread (nlp::SolverOptions::factorise_ahead, linalg/kkt_forecast.hpp), seen from a whole solve.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,10 +12,11 @@
 namespace {
 
 // Minimum energy of the shuttle without the wall from the linear guess: most of its iterations
-// need an inertia correction. Factorising the corrected systems ahead on the second thread must
-// leave the solve as it is (the systems factorised are the same up to rounding in the shifted
-// diagonal), and must be used; with one thread, or switched off, nothing is factorised ahead.
-TEST(FactoriseAhead, LeavesTheSolveAsItIsAndIsUsed) {
+// need an inertia correction. With factorise_ahead the predicted systems are used, and the solve
+// is the same bit for bit whether it ran in two threads (the other one free to factorise ahead
+// or not) or in one; switched off, the exact values are factorised, which differ from the
+// predictions by rounding only.
+TEST(FactoriseAhead, TheSolveDependsNeitherOnTimingNorOnThreads) {
   using dcol::transcription::Mesh;
   using dcol::transcription::Scheme;
   const dcol::models::ShuttleArm arm;
@@ -35,17 +35,26 @@ TEST(FactoriseAhead, LeavesTheSolveAsItIsAndIsUsed) {
     return dcol::nlp::IpoptSolver(o).solve(nlp, start);
   };
   const auto plain = solve(2, false);
-  const auto ahead = solve(2, true);
+  const auto first = solve(2, true);
+  const auto second = solve(2, true);
   const auto single = solve(1, true);
-  ASSERT_TRUE(dcol::nlp::succeeded(plain.status)) << plain.message;
-  ASSERT_TRUE(dcol::nlp::succeeded(ahead.status)) << ahead.message;
-  ASSERT_TRUE(dcol::nlp::succeeded(single.status)) << single.message;
-  EXPECT_NEAR(ahead.objective, plain.objective, 1e-9 * std::abs(plain.objective));
-  EXPECT_EQ(ahead.iterations, plain.iterations);
-  EXPECT_EQ(plain.factorised_ahead, 0);
+  for (const auto* r : {&plain, &first, &second, &single}) {
+    ASSERT_TRUE(dcol::nlp::succeeded(r->status)) << r->message;
+  }
+  for (const auto* r : {&second, &single}) {
+    EXPECT_EQ(r->objective, first.objective);
+    EXPECT_EQ(r->iterations, first.iterations);
+    EXPECT_EQ((r->solution.x - first.solution.x).cwiseAbs().maxCoeff(), 0.0);
+    EXPECT_EQ(r->predicted_systems, first.predicted_systems);
+    EXPECT_EQ(r->predicted_systems_used, first.predicted_systems_used);
+  }
+  EXPECT_GT(first.predicted_systems_used, 0);
+  EXPECT_LE(first.predicted_systems_used, first.predicted_systems);
+  EXPECT_LE(first.factorised_ahead, first.predicted_systems);
   EXPECT_EQ(single.factorised_ahead, 0);
-  EXPECT_GT(ahead.factorised_ahead_used, 0);
-  EXPECT_LE(ahead.factorised_ahead_used, ahead.factorised_ahead);
+  EXPECT_EQ(plain.predicted_systems, 0);
+  EXPECT_EQ(plain.factorised_ahead, 0);
+  EXPECT_NEAR(plain.objective, first.objective, 1e-9 * std::abs(first.objective));
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "dcol/core/thread_pool.hpp"
@@ -147,91 +148,124 @@ struct Chain {
   }
 };
 
-// With a forecast posted: the first system of an iteration after one with a shift is factorised
-// together with its shifted copy; the next request takes that factorisation if its values are the
-// copy's (up to rounding in the shifted diagonal), and factorises its own values otherwise.
-TEST_F(PardisoInterface, FactorisesTheForecastShiftedSystemAheadAndUsesItOnlyForThatSystem) {
-  const Chain c;
-  m_.n = c.n;
-  m_.ia = c.ia;
-  m_.ja = c.ja;
-  m_.a = c.a;
-  dcol::ThreadPool pool(2);
-  dcol::linalg::KktForecast forecast;
-  forecast.pool = &pool;
-  forecast.system_size = c.n;
-  forecast.shifted_rows = c.n / 2;
-  forecast.last_iteration_shift = 0.3;
-  const dcol::linalg::KktForecastScope scope(&forecast);
-  const double shift = forecast.next_shift();
-  ASSERT_DOUBLE_EQ(shift, 0.1);
-  ASSERT_EQ(run(11, nullptr, 0), 0);
-
-  // `values` with the shifted diagonal moved by `ulps` units in the last place from a + shift.
-  auto shifted = [&](int ulps) {
-    std::vector<double> v = c.a;
-    for (int i = 0; i < forecast.shifted_rows; ++i) {
-      double& d = v[c.diagonal(i)];
+// With a forecast posted, the first system of an iteration after one with a shift predicts its
+// shifted copy, which the other thread factorises while the caller factorises the system. A
+// request whose values are the copy's (up to rounding in the shifted diagonal) gets the copy's
+// factorisation, made ahead or, without the other thread, then; any other request gets its own.
+class PardisoForecast : public PardisoInterface {
+ protected:
+  void SetUp() override {
+    PardisoInterface::SetUp();
+    m_.n = c_.n;
+    m_.ia = c_.ia;
+    m_.ja = c_.ja;
+    m_.a = c_.a;
+    forecast_.system_size = c_.n;
+    forecast_.shifted_rows = c_.n / 2;
+    forecast_.last_iteration_shift = 0.3;
+  }
+  // `c_.a` with the shifted diagonal moved by `shift` and then by `ulps` units in the last place.
+  std::vector<double> shifted(double shift, int ulps) const {
+    std::vector<double> v = c_.a;
+    for (int i = 0; i < forecast_.shifted_rows; ++i) {
+      double& d = v[c_.diagonal(i)];
       d += shift;
       for (int k = 0; k < ulps; ++k) d = std::nextafter(d, 10.0);
     }
     return v;
-  };
-  // Factorises `values` and checks the solve of A x = A (1, 2, 3, ...).
-  auto factorise_and_solve = [&](const std::vector<double>& values) {
-    ASSERT_EQ(run(22, nullptr, 0, values.data()), 0);
-    std::vector<double> x(c.n);
-    for (int i = 0; i < c.n; ++i) x[i] = 1.0 + i % 7;
-    std::vector<double> b = c.times(values, x);
-    ASSERT_EQ(run(33, b.data(), 1, values.data()), 0);
+  }
+  // Factorises `values`, checks the solve of A x = A (1, 2, 3, ...), and returns the inertia.
+  std::pair<int, int> factorise_and_solve(const std::vector<double>& values) {
+    EXPECT_EQ(run(22, nullptr, 0, values.data()), 0);
+    const std::pair<int, int> inertia{iparm_[21], iparm_[22]};
+    std::vector<double> x(c_.n);
+    for (int i = 0; i < c_.n; ++i) x[i] = 1.0 + i % 7;
+    std::vector<double> b = c_.times(values, x);
+    EXPECT_EQ(run(33, b.data(), 1, values.data()), 0);
     double worst = 0.0;
-    for (int i = 0; i < c.n; ++i) worst = std::max(worst, std::abs(b[i] - x[i]));
+    for (int i = 0; i < c_.n; ++i) worst = std::max(worst, std::abs(b[i] - x[i]));
     EXPECT_LT(worst, 1e-10);
-  };
-  // One iteration: its first system; false when the other thread did not take the work ahead.
-  auto first_system = [&]() {
-    ++forecast.iteration;
-    const long before = forecast.factorised_ahead;
-    factorise_and_solve(c.a);
-    return forecast.factorised_ahead == before + 1;
-  };
-  auto first_system_ahead = [&]() {
+    return inertia;
+  }
+  // The first system of a new iteration; true when its shifted copy was factorised ahead.
+  bool first_system() {
+    ++forecast_.iteration;
+    const long before = forecast_.factorised_ahead;
+    factorise_and_solve(c_.a);
+    return forecast_.factorised_ahead == before + 1;
+  }
+  // Until the other thread takes the work ahead (it may be busy elsewhere).
+  bool first_system_ahead() {
     for (int attempt = 0; attempt < 100; ++attempt) {
       if (first_system()) return true;
     }
     return false;
-  };
+  }
+
+  const Chain c_;
+  dcol::linalg::KktForecast forecast_;
+};
+
+TEST_F(PardisoForecast, FactorisesThePredictedSystemAheadAndUsesItOnlyForThatSystem) {
+  dcol::ThreadPool pool(2);
+  forecast_.pool = &pool;
+  const dcol::linalg::KktForecastScope scope(&forecast_);
+  const double shift = forecast_.next_shift();
+  ASSERT_DOUBLE_EQ(shift, 0.1);
+  ASSERT_EQ(run(11, nullptr, 0), 0);
 
   ASSERT_TRUE(first_system_ahead()) << "the other thread never took the factorisation ahead";
-  factorise_and_solve(shifted(0));
-  EXPECT_EQ(forecast.used, 1);
-
+  factorise_and_solve(shifted(shift, 0));
+  EXPECT_EQ(forecast_.used, 1);
   ASSERT_TRUE(first_system_ahead());
-  factorise_and_solve(shifted(64));  // Ipopt's rounding of the shifted diagonal
-  EXPECT_EQ(forecast.used, 2);
-
+  factorise_and_solve(shifted(shift, 64));  // Ipopt's rounding of the shifted diagonal
+  EXPECT_EQ(forecast_.used, 2);
   ASSERT_TRUE(first_system_ahead());
-  factorise_and_solve(shifted(4096));  // another shift
-  EXPECT_EQ(forecast.used, 2);
-
+  factorise_and_solve(shifted(shift, 4096));  // another shift
+  EXPECT_EQ(forecast_.used, 2);
   ASSERT_TRUE(first_system_ahead());
-  std::vector<double> other = shifted(0);
-  other[c.diagonal(c.n - 1)] += 0.5;  // a row outside the shifted ones
+  std::vector<double> other = shifted(shift, 0);
+  other[c_.diagonal(c_.n - 1)] += 0.5;  // a row outside the shifted ones
   factorise_and_solve(other);
-  EXPECT_EQ(forecast.used, 2);
+  EXPECT_EQ(forecast_.used, 2);
 
-  // A second request in the same iteration, a last iteration without a shift, or a system of
-  // another size is not factorised ahead.
+  // A second request in the same iteration, an iteration after one without a shift, or a system
+  // of another size predicts nothing; a new analysis forgets the prediction.
   ASSERT_TRUE(first_system_ahead());
-  const long ahead = forecast.factorised_ahead;
-  factorise_and_solve(shifted(4096));
-  forecast.last_iteration_shift = 0.0;
+  const long predicted = forecast_.predicted;
+  factorise_and_solve(shifted(shift, 4096));
+  factorise_and_solve(shifted(shift, 0));
+  forecast_.last_iteration_shift = 0.0;
+  first_system();
+  forecast_.last_iteration_shift = 0.3;
+  forecast_.system_size = c_.n + 1;
+  first_system();
+  EXPECT_EQ(forecast_.predicted, predicted);
+  EXPECT_EQ(forecast_.used, 2);
+  forecast_.system_size = c_.n;
+  ASSERT_TRUE(first_system_ahead());
+  ASSERT_EQ(run(11, nullptr, 0), 0);
+  factorise_and_solve(shifted(shift, 0));
+  EXPECT_EQ(forecast_.used, 2);
+}
+
+// Without another thread the prediction is factorised when it is asked for: the same results and
+// the same inertia as with it, also when the shift changes the inertia.
+TEST_F(PardisoForecast, WithoutAnotherThreadThePredictionIsFactorisedWhenAskedFor) {
+  forecast_.last_iteration_shift = 21.0;  // a shift of 7 turns the first half's -3 into 4
+  const double shift = forecast_.next_shift();
+  ASSERT_DOUBLE_EQ(shift, 7.0);
+  ASSERT_EQ(run(11, nullptr, 0), 0);
+  const std::pair<int, int> unshifted = factorise_and_solve(c_.a);
+  const std::pair<int, int> exact = factorise_and_solve(shifted(shift, 0));
+  EXPECT_NE(exact, unshifted);
+
+  const dcol::linalg::KktForecastScope scope(&forecast_);
+  ASSERT_EQ(run(11, nullptr, 0), 0);
   EXPECT_FALSE(first_system());
-  forecast.last_iteration_shift = 0.3;
-  forecast.system_size = c.n + 1;
-  EXPECT_FALSE(first_system());
-  EXPECT_EQ(forecast.factorised_ahead, ahead);
-  EXPECT_EQ(forecast.used, 2);
+  EXPECT_EQ(forecast_.predicted, 1);
+  EXPECT_EQ(factorise_and_solve(shifted(shift, 16)), exact);
+  EXPECT_EQ(forecast_.used, 1);
 }
 
 }  // namespace

@@ -8,9 +8,11 @@
 // singular matrix, which makes Ipopt regularise it; -1 a NaN or an infinity, which stops it.
 //
 // When the solver posts a forecast (linalg/kkt_forecast.hpp), the first system of an iteration
-// after one that needed an inertia correction is factorised together with the shifted system
-// Ipopt will ask for next if its inertia is wrong, that one on another thread of the problem's
-// pool; the next request then takes it if it is that system.
+// after one that needed an inertia correction predicts the shifted system Ipopt will ask for next
+// if its inertia is wrong, and that one is factorised on another thread of the problem's pool
+// while the first is factorised. A request that is the predicted system factorises the
+// prediction's values: ahead when the other thread did so, else then. The results depend on the
+// values Ipopt passes alone, not on which thread was free, nor on how many there are.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -33,11 +35,12 @@ struct Handle {
   std::vector<int> start, index;
   bool factorised = false;
 
-  SparseLdlt ahead;              // the factorisation of `forecast`, when ahead_ready
-  std::vector<double> forecast;  // the values of the system factorised ahead
+  std::vector<double> forecast;  // the values of the predicted system, when predicted
+  SparseLdlt ahead;              // their factorisation, when ahead_ready
   std::vector<char> shifted;     // per entry: a diagonal entry of a shifted row
   int shifted_rows = -1;         // the forecast's rows that `shifted` was made for
-  long forecast_iteration = -1;  // the solver's iteration that was factorised ahead
+  long forecast_iteration = -1;  // the solver's iteration last predicted
+  bool predicted = false;        // the next request may be the predicted system
   bool ahead_ready = false;
 };
 
@@ -58,7 +61,9 @@ void analyse(Handle& h, int n, const int* ia, const int* ja) {
   for (int k = 0; k < nnz; ++k) h.index[k] = ja[k] - 1;
   h.solver.analyse(n, h.start.data(), h.index.data());
   // A second analysed solver only where systems may be factorised ahead.
-  h.ahead = dcol::linalg::current_kkt_forecast() != nullptr ? h.solver : SparseLdlt();
+  const KktForecast* forecast = dcol::linalg::current_kkt_forecast();
+  h.ahead = forecast != nullptr && forecast->pool != nullptr ? h.solver : SparseLdlt();
+  h.predicted = false;
   h.ahead_ready = false;
   h.shifted_rows = -1;
   h.forecast_iteration = -1;
@@ -98,39 +103,54 @@ bool is_forecast(const Handle& h, const double* values) {
   return true;
 }
 
-// Factorises `values`; with a forecast, also the system the solver will ask for next.
+// Factorises `values` (or, when they are the predicted system, the prediction's values); with a
+// forecast, predicts the system the solver will ask for next and factorises it ahead when the
+// pool has another thread free for it.
 SparseLdlt::Status factorise(Handle& h, int n, const double* values) {
   KktForecast* forecast = dcol::linalg::current_kkt_forecast();
-  if (h.ahead_ready) {
+  if (h.predicted) {
+    h.predicted = false;
+    const bool ready = h.ahead_ready;
     h.ahead_ready = false;
     if (is_forecast(h, values)) {
-      std::swap(h.solver, h.ahead);
       if (forecast != nullptr) ++forecast->used;
-      return SparseLdlt::Status::kSuccess;
+      if (ready) {
+        std::swap(h.solver, h.ahead);
+        return SparseLdlt::Status::kSuccess;
+      }
+      return h.solver.factorise(h.forecast.data());
     }
   }
-  const bool ahead =
-      forecast != nullptr && forecast->pool != nullptr && forecast->pool->size() > 1 &&
-      n == forecast->system_size && forecast->last_iteration_shift > 0.0 &&
+  const bool predict =
+      forecast != nullptr && n == forecast->system_size && forecast->last_iteration_shift > 0.0 &&
       forecast->iteration != h.forecast_iteration &&
       (h.shifted_rows == forecast->shifted_rows || mark_shifted(h, forecast->shifted_rows)) &&
       !h.shifted.empty();
-  if (!ahead) return h.solver.factorise(values);
+  if (!predict) return h.solver.factorise(values);
   h.forecast_iteration = forecast->iteration;
   h.forecast.assign(values, values + h.index.size());
   const double shift = forecast->next_shift();
   for (std::size_t k = 0; k < h.forecast.size(); ++k) {
     if (h.shifted[k]) h.forecast[k] += shift;
   }
+  h.predicted = true;
+  ++forecast->predicted;
+  dcol::ThreadPool* pool = forecast->pool;
+  if (pool == nullptr || pool->size() < 2) return h.solver.factorise(values);
   SparseLdlt::Status status = SparseLdlt::Status::kNotAnalysed;
   SparseLdlt::Status ahead_status = SparseLdlt::Status::kNotAnalysed;
-  // Only another thread factorises ahead: when the caller takes the second task (the other
-  // thread was asleep), it skips it instead of doubling its own work.
-  forecast->pool->run(2, [&](int task, int thread) {
+  // One task per thread, so that the caller's own is the requested factorisation and the next
+  // thread's the one ahead; the caller skips the latter when it ends up with it (that thread was
+  // asleep), and a failure ahead only loses the head start.
+  pool->run(pool->size(), [&](int task, int thread) {
     if (task == 0) {
       status = h.solver.factorise(values);
-    } else if (thread != 0) {
-      ahead_status = h.ahead.factorise(h.forecast.data());
+    } else if (task == 1 && thread != 0) {
+      try {
+        ahead_status = h.ahead.factorise(h.forecast.data());
+      } catch (const std::exception&) {
+        ahead_status = SparseLdlt::Status::kNotAnalysed;
+      }
     }
   });
   if (ahead_status == SparseLdlt::Status::kSuccess) {
@@ -209,6 +229,8 @@ void pardiso(void** pt, const int* /*maxfct*/, const int* /*mnum*/, const int* m
       iparm[6] = 0;  // iterative refinement steps
     }
   } catch (const std::exception&) {
+    Handle* h = handle_of(pt);
+    if (h != nullptr) h->factorised = false;
     *error = kErrorInternal;
   }
 }

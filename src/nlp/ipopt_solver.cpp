@@ -369,11 +369,13 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> configured_application(const SolverOpti
 // The layout of Ipopt's augmented systems for `problem`: variables with equal bounds become
 // parameters (fixed_variable_treatment make_parameter, the default), and each inequality gets a
 // slack; rows are ordered variables, slacks, equalities, inequalities, and the inertia
-// correction shifts the first two groups.
+// correction shifts the first two groups. Under another treatment the systems are laid out
+// otherwise: no forecast (system_size 0).
 linalg::KktForecast kkt_forecast(Problem& problem, const Ipopt::OptionsList& options) {
   linalg::KktForecast forecast;
-  forecast.pool = problem.thread_pool();
-  if (forecast.pool == nullptr) return forecast;
+  std::string treatment;
+  options.GetStringValue("fixed_variable_treatment", treatment, "");
+  if (treatment != "make_parameter") return forecast;
   const int n = problem.num_variables(), m = problem.num_constraints();
   VectorXd xl(n), xu(n), gl(m), gu(m);
   problem.bounds(xl, xu, gl, gu);
@@ -381,11 +383,9 @@ linalg::KktForecast kkt_forecast(Problem& problem, const Ipopt::OptionsList& opt
   const int inequalities = static_cast<int>((gl.array() != gu.array()).count());
   forecast.shifted_rows = free_variables + inequalities;
   forecast.system_size = forecast.shifted_rows + m;
-  std::string treatment;
-  options.GetStringValue("fixed_variable_treatment", treatment, "");
   options.GetNumericValue("perturb_dec_fact", forecast.decrease, "");
   options.GetNumericValue("min_hessian_perturbation", forecast.min_shift, "");
-  if (treatment != "make_parameter") forecast.pool = nullptr;
+  forecast.pool = problem.thread_pool();
   return forecast;
 }
 
@@ -413,12 +413,11 @@ SolveResult IpoptSolver::solve(Problem& problem, const StartPoint& start) const 
   const Ipopt::SmartPtr<Ipopt::IpoptApplication> app = configured_application(options_, warm);
 
   SolveResult result;
-  linalg::KktForecast forecast = kkt_forecast(problem, *app->Options());
-  linalg::KktForecast* posted = options_.factorise_ahead &&
-                                        options_.linear_solver == LinearSolver::kLdlt &&
-                                        forecast.pool != nullptr
-                                    ? &forecast
-                                    : nullptr;
+  linalg::KktForecast forecast;
+  if (options_.factorise_ahead && options_.linear_solver == LinearSolver::kLdlt) {
+    forecast = kkt_forecast(problem, *app->Options());
+  }
+  linalg::KktForecast* posted = forecast.system_size > 0 ? &forecast : nullptr;
   Ipopt::SmartPtr<TnlpAdapter> tnlp =
       new TnlpAdapter(problem, start, callback_, options_.user_scaling, result, posted);
   const auto t0 = Clock::now();
@@ -427,8 +426,9 @@ SolveResult IpoptSolver::solve(Problem& problem, const StartPoint& start) const 
     const linalg::KktForecastScope scope(posted);
     status = app->OptimizeTNLP(tnlp);
   }
+  result.predicted_systems = forecast.predicted;
+  result.predicted_systems_used = forecast.used;
   result.factorised_ahead = forecast.factorised_ahead;
-  result.factorised_ahead_used = forecast.used;
   result.wall_seconds = seconds_since(t0);
   result.evaluation_seconds = tnlp->evaluation_seconds();
   result.solver_seconds = result.wall_seconds - result.evaluation_seconds;

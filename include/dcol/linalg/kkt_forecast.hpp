@@ -8,6 +8,8 @@
 // delta_last being the shift of the last iteration that needed one. So the second system of an
 // iteration is known as soon as its first arrives. The solver posts a forecast for the thread it
 // runs on (KktForecastScope); dcol's Pardiso entry points (linalg/pardiso_interface.cpp) read it.
+// A request that is the predicted system gets the factorisation of the prediction's values, made
+// ahead or not, so that results do not depend on which thread was free.
 #pragma once
 
 #include <algorithm>
@@ -25,11 +27,13 @@ struct KktForecast {
   double min_shift = 1e-20;         // Ipopt's min_hessian_perturbation
   long iteration = 0;               // the solver's iterations reported so far
   double last_iteration_shift = 0;  // the shift of the last iteration, 0 when it needed none
-  ThreadPool* pool = nullptr;       // where the next system may be factorised (two threads or more)
+  ThreadPool* pool = nullptr;       // where the next system may be factorised (null: not ahead)
 
-  // Systems factorised ahead of the solver's request, and those of them it then asked for.
-  long factorised_ahead = 0;
+  // Systems predicted, requests that were a predicted system (their factorisation is the
+  // prediction's), and predictions factorised ahead, on another thread, before the request.
+  long predicted = 0;
   long used = 0;
+  long factorised_ahead = 0;
 
   // The shift of the iteration's second system, when the last iteration needed one.
   double next_shift() const { return std::max(min_shift, last_iteration_shift * decrease); }

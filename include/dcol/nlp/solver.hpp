@@ -54,9 +54,10 @@ struct SolverOptions {
   // The KKT systems' solver: kLdlt (dcol's SparseLdlt, given to Ipopt through its loadable
   // Pardiso interface; faster on collocation grids' small fronts) or kMumps.
   LinearSolver linear_solver = LinearSolver::kLdlt;
-  // With kLdlt and a problem that evaluates in two threads or more: after an iteration that
-  // needed an inertia correction, factorise the next iteration's corrected system on another
-  // thread while the uncorrected one is factorised (linalg/kkt_forecast.hpp).
+  // With kLdlt: after an iteration that needed an inertia correction, predict the next
+  // iteration's corrected system and, when the problem evaluates in two threads or more,
+  // factorise it on another thread while the uncorrected one is factorised
+  // (linalg/kkt_forecast.hpp). The results do not depend on the thread count or on timing.
   bool factorise_ahead = true;
   // Any further Ipopt option by name; the value's type selects the setter.
   IpoptOptions ipopt;
@@ -97,9 +98,11 @@ struct SolveResult {
   double dual_infeasibility = 0.0;
   StartPoint solution;   // x and multipliers: a warm start for the next solve
   VectorXd constraints;  // g(x)
-  // KKT systems factorised ahead (SolverOptions::factorise_ahead), and those of them used.
+  // KKT systems predicted (SolverOptions::factorise_ahead), the requests that were one of them,
+  // and the predictions factorised ahead on another thread (these depend on timing).
+  long predicted_systems = 0;
+  long predicted_systems_used = 0;
   long factorised_ahead = 0;
-  long factorised_ahead_used = 0;
 };
 
 class IpoptSolver {

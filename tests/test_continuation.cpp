@@ -94,6 +94,10 @@ TEST(WarmStart, SaysHowItStartedAndWhatItCouldNotCarryOver) {
   EXPECT_EQ(values_only.start, StartKind::kValues);
   EXPECT_EQ(values_only.start_note, "");
 
+  auto no_lambda = coarse;  // the same layout, but without the constraints' multipliers
+  no_lambda.nlp.constraint_multipliers.resize(0);
+  EXPECT_EQ(dcol::solve(problem, hs(8), no_lambda).start, StartKind::kValuesAndMultipliers);
+
   auto finer = hs(16);
   const auto mapped = dcol::solve(problem, finer, coarse);
   EXPECT_EQ(mapped.start, StartKind::kValuesAndMultipliers);

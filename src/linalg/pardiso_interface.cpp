@@ -37,7 +37,7 @@ struct Handle {
 
   std::vector<double> forecast;  // the values of the predicted system, when predicted
   SparseLdlt ahead;              // their factorisation, when ahead_ready
-  std::vector<char> shifted;     // per entry: a diagonal entry of a shifted row
+  std::vector<int> shifted;      // the entries of the shifted rows' diagonals, ascending
   int shifted_rows = -1;         // the forecast's rows that `shifted` was made for
   long forecast_iteration = -1;  // the solver's iteration last predicted
   bool predicted = false;        // the next request may be the predicted system
@@ -69,18 +69,19 @@ void analyse(Handle& h, int n, const int* ia, const int* ja) {
   h.forecast_iteration = -1;
 }
 
-// Marks the diagonal entries of rows [0, rows); false when one of them is not stored.
-bool mark_shifted(Handle& h, int rows) {
+// Finds the diagonal entries of rows [0, rows); false when one of them is not stored.
+bool find_shifted(Handle& h, int rows) {
   h.shifted_rows = rows;
-  h.shifted.assign(h.index.size(), 0);
+  h.shifted.clear();
   for (int i = 0; i < rows; ++i) {
-    int k = h.start[i];
-    while (k < h.start[i + 1] && h.index[k] != i) ++k;
-    if (k == h.start[i + 1]) {
+    const int* row = h.index.data() + h.start[i];
+    const int* end = h.index.data() + h.start[i + 1];
+    const int* diagonal = std::find(row, end, i);
+    if (diagonal == end) {
       h.shifted.clear();
       return false;
     }
-    h.shifted[k] = 1;
+    h.shifted.push_back(static_cast<int>(diagonal - h.index.data()));
   }
   return true;
 }
@@ -92,15 +93,15 @@ bool mark_shifted(Handle& h, int rows) {
 // the backward error of a factorisation with threshold pivoting.
 bool is_forecast(const Handle& h, const double* values) {
   constexpr double kUlps = 128.0 * std::numeric_limits<double>::epsilon();
-  const std::size_t nnz = h.forecast.size();
-  for (std::size_t k = 0; k < nnz; ++k) {
-    const double a = values[k], b = h.forecast[k];
-    if (a == b) continue;
-    if (!h.shifted[k] || !(std::abs(a - b) <= kUlps * std::max(std::abs(a), std::abs(b)))) {
-      return false;
-    }
+  const double* forecast = h.forecast.data();
+  int from = 0;
+  for (const int k : h.shifted) {
+    if (!std::equal(values + from, values + k, forecast + from)) return false;
+    const double a = values[k], b = forecast[k];
+    if (!(std::abs(a - b) <= kUlps * std::max(std::abs(a), std::abs(b)))) return false;
+    from = k + 1;
   }
-  return true;
+  return std::equal(values + from, values + h.forecast.size(), forecast + from);
 }
 
 // Factorises `values` (or, when they are the predicted system, the prediction's values); with a
@@ -124,15 +125,13 @@ SparseLdlt::Status factorise(Handle& h, int n, const double* values) {
   const bool predict =
       forecast != nullptr && n == forecast->system_size && forecast->last_iteration_shift > 0.0 &&
       forecast->iteration != h.forecast_iteration &&
-      (h.shifted_rows == forecast->shifted_rows || mark_shifted(h, forecast->shifted_rows)) &&
+      (h.shifted_rows == forecast->shifted_rows || find_shifted(h, forecast->shifted_rows)) &&
       !h.shifted.empty();
   if (!predict) return h.solver.factorise(values);
   h.forecast_iteration = forecast->iteration;
   h.forecast.assign(values, values + h.index.size());
   const double shift = forecast->next_shift();
-  for (std::size_t k = 0; k < h.forecast.size(); ++k) {
-    if (h.shifted[k]) h.forecast[k] += shift;
-  }
+  for (const int k : h.shifted) h.forecast[k] += shift;
   h.predicted = true;
   ++forecast->predicted;
   dcol::ThreadPool* pool = forecast->pool;

@@ -37,7 +37,6 @@ find_package(yaml-cpp REQUIRED)
 find_package(fcl 0.7 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(SuiteSparseLibs REQUIRED)
-find_package(BLAS REQUIRED)
 
 add_subdirectory(src)
 add_subdirectory(apps)

@@ -67,7 +67,7 @@ target_link_libraries(dcol
 # FCL stays private: no public header includes it (geometry/fcl_distance.hpp is a pimpl).
 target_link_libraries(dcol PRIVATE fcl)
 # SuiteSparse stays private: seed/projection.cpp uses Eigen's CHOLMOD and SPQR support modules.
-target_link_libraries(dcol PRIVATE SuiteSparse::spqr SuiteSparse::cholmod SuiteSparse::amd BLAS::BLAS ${CMAKE_DL_LIBS})
+target_link_libraries(dcol PRIVATE SuiteSparse::spqr SuiteSparse::cholmod SuiteSparse::amd ${CMAKE_DL_LIBS})
 
 # dcol's KKT solver behind Ipopt's loadable Pardiso interface: Ipopt's loader opens
 # "libpardiso.so", which is this library's soname (see linalg/pardiso_interface.cpp).

@@ -923,9 +923,8 @@ TEST(CliShuttle, TheShuttleFilesCheck) {
 
 // The main job as the README's first command runs it: the minimum-time route to its optimum, and
 // the figures of the paper's Figs. 4 to 7 (wall distance, torques, states, Hamiltonian), each
-// panel with its curve. The optimum is 83.8234502591 s with OpenBLAS's kernels for AVX2, AVX-512
-// and SSE3 (and reference BLAS); with those for AVX the refined meshes differ and it is
-// 83.8274597744 s (109 points instead of 104): 5e-5 apart.
+// panel with its curve. The optimum is 83.8234502591 s in 434 iterations with OpenBLAS's kernels
+// for AVX2, AVX-512, AVX and SSE3 and with reference BLAS.
 TEST(CliShuttle, MainJobWritesThePapersFigures) {
   const std::string dir = temp_dir("main_job");
   const CliRun r = run({"solve", problem("shuttle/min_time.yaml"), "-o", dir, "-q"});

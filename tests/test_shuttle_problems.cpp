@@ -87,14 +87,14 @@ TEST(ShuttleWall, DerivativesMatchFiniteDifferences) {
 // Table 1: minimum energy at t_f = 100 s on 23 intervals (24 grid points), q3(0) from 2.205 down
 // to 1.9, as table1_direct.yaml runs it: the second member from the first's solution, every later
 // one from the secant through the two before it, with the neighbour solver options. The cold
-// first member (the wall on from the linear guess, 228 iterations) is sensitive to the last bits
-// of the linear algebra: with OpenBLAS's kernels for AVX2 the members reach the stored optima to
-// 1e-8, with those for AVX-512 or SSE3 (or reference BLAS) optima 0.4 to 0.9 % lower for the
-// first members and 0.3 to 0.8 % higher for the last, with those for AVX 0.3 % lower to 2.6 %
-// higher; the warm starts carry the first member's optimum down the family. What every host
-// reproduces: all converge, near the stored optima (3 %), on a branch at least 20 % above the
-// one the continuation route of table1.yaml reaches (its optima, to 1e-6, are the regression
-// check of CliShuttle.Table1FileReachesTheStoredOptima).
+// first member (the wall on from the linear guess, 241 iterations) is sensitive to the last bits
+// of the arithmetic, here of the BLAS that Ipopt's vector operations use: with OpenBLAS's kernels
+// for AVX2, AVX or SSE3 (or reference BLAS) the members reach the stored optima to 1e-8, with
+// those for AVX-512 optima 0.17 to 1.75 % higher (the last member the same); the warm starts carry
+// the first member's optimum down the family. What every host reproduces: all converge, near the
+// stored optima (3 %), on a branch at least 20 % above the one the continuation route of
+// table1.yaml reaches (its optima, to 1e-6, are the regression check of
+// CliShuttle.Table1FileReachesTheStoredOptima).
 TEST(ShuttleTable1, DirectRouteConvergesOnTheHigherBranch) {
   const ShuttleArm arm;
   const auto& reference = dcol::test::kTable1DirectOptima;

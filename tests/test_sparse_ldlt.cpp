@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <cstring>
 #include <random>
+#include <string>
+#include <thread>
 #include <vector>
 
 namespace {
@@ -41,12 +44,13 @@ Inertia dense_inertia(const MatrixXd& a) {
 }
 
 // An interior-point KKT matrix [H + D, Jᵀ; J, -δ I] with a banded, indefinite H (a chain of
-// stages like a collocation grid), some zero diagonal entries in H, and a sparse J.
-MatrixXd kkt_matrix(std::mt19937& rng, int n, int m, double delta_c) {
+// stages like a collocation grid, `band` entries wide), some zero diagonal entries in H, and a
+// sparse J.
+MatrixXd kkt_matrix(std::mt19937& rng, int n, int m, double delta_c, int band = 4) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   MatrixXd h = MatrixXd::Zero(n, n);
   for (int i = 0; i < n; ++i) {
-    for (int j = i; j < std::min(n, i + 4); ++j) {
+    for (int j = i; j < std::min(n, i + band); ++j) {
       if (u(rng) > 0.2) h(i, j) = h(j, i) = u(rng) * (j == i ? 10.0 : 3.0);
     }
     if (i % 5 == 2) h(i, i) = 0.0;
@@ -68,9 +72,9 @@ MatrixXd kkt_matrix(std::mt19937& rng, int n, int m, double delta_c) {
 }
 
 // A nonsingular one: random draws that come out (numerically) singular are drawn again.
-MatrixXd nonsingular_kkt_matrix(std::mt19937& rng, int n, int m, double delta_c) {
+MatrixXd nonsingular_kkt_matrix(std::mt19937& rng, int n, int m, double delta_c, int band = 4) {
   for (;;) {
-    MatrixXd k = kkt_matrix(rng, n, m, delta_c);
+    MatrixXd k = kkt_matrix(rng, n, m, delta_c, band);
     const VectorXd ev = Eigen::SelfAdjointEigenSolver<MatrixXd>(k).eigenvalues();
     if (ev.cwiseAbs().minCoeff() > 1e-6 * ev.cwiseAbs().maxCoeff()) return k;
   }
@@ -228,6 +232,71 @@ TEST(SparseLdlt, DefaultThresholdIsAccurateOverManySeeds) {
       expect_solves(a, solver, rng);
     }
   }
+}
+
+// Wide bands and a few dense columns (like a free final time) make fronts whose update blocks
+// are larger than the update kernel's 8 x 4 register blocks, with every remainder of rows and
+// columns among the sizes.
+TEST(SparseLdlt, LargeFrontsMatchDenseInertiaAndSolution) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 8; ++trial) {
+    const int n = 60 + 5 * trial, m = n / 2 + trial;
+    MatrixXd a = nonsingular_kkt_matrix(rng, n, m, 1e-8, 10 + trial);
+    for (int dense = 0; dense < 2 + trial % 3; ++dense) {
+      const int column = n - 1 - dense;
+      for (int i = 0; i < n + m; ++i) {
+        if (i != column && u(rng) > 0.4) a(i, column) = a(column, i) = u(rng);
+      }
+    }
+    SparseLdlt solver;
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    expect_solves(a, solver, rng);
+  }
+}
+
+// Two factorisations at once (as when one is made ahead on another thread) give the same bits
+// as one alone: the solver keeps no state outside its object, and its dense kernels are its own
+// (a BLAS need not be safe to call from two threads: Debian's serial OpenBLAS is not).
+TEST(SparseLdlt, TwoThreadsFactoriseBitForBitAsOne) {
+  std::mt19937 rng(11);
+  const int n = 600, m = 400;
+  const MatrixXd a = kkt_matrix(rng, n, m, 1e-8, 12);
+  const UpperRows upper(a);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  VectorXd b(n + m);
+  for (double& v : b) v = u(rng);
+  auto factorise_and_solve = [&](SparseLdlt& solver) {
+    VectorXd x = b;
+    if (solver.factorise(upper.values.data()) != SparseLdlt::Status::kSuccess) return VectorXd();
+    solver.solve(x.data());
+    return x;
+  };
+  SparseLdlt alone;
+  alone.analyse(n + m, upper.start.data(), upper.index.data());
+  const VectorXd reference = factorise_and_solve(alone);
+  ASSERT_EQ(reference.size(), n + m);
+  ASSERT_LT((a * reference - b).norm() / (a.norm() * reference.norm()), 1e-10);
+
+  constexpr int kRepeats = 150;
+  std::vector<int> differing(2, 0);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 2; ++t) {
+    threads.emplace_back([&, t] {
+      SparseLdlt solver;
+      solver.analyse(n + m, upper.start.data(), upper.index.data());
+      for (int r = 0; r < kRepeats; ++r) {
+        const VectorXd x = factorise_and_solve(solver);
+        if (x.size() != reference.size() ||
+            std::memcmp(x.data(), reference.data(), sizeof(double) * x.size()) != 0) {
+          ++differing[t];
+        }
+      }
+    });
+  }
+  for (std::thread& thread : threads) thread.join();
+  EXPECT_EQ(differing[0], 0);
+  EXPECT_EQ(differing[1], 0);
 }
 
 TEST(SparseLdlt, RejectsBadPatterns) {

@@ -11,11 +11,6 @@
 #include <string>
 #include <utility>
 
-extern "C" void dgemm_(const char* transa, const char* transb, const int* m, const int* n,
-                       const int* k, const double* alpha, const double* a, const int* lda,
-                       const double* b, const int* ldb, const double* beta, double* c,
-                       const int* ldc, std::size_t transa_length, std::size_t transb_length);
-
 namespace dcol::linalg {
 namespace {
 
@@ -192,6 +187,46 @@ DCOL_ALWAYS_INLINE inline PivotCandidate evaluate_pivot(const double* panel, int
   const double ratio = growth > 0.0 ? std::abs(det) / growth : 1e300;
   if (ratio > best.ratio) best = {ratio, other};
   return best;
+}
+
+// C -= A Wᵀ on the lower triangle of the n x n matrix C, where A and W are n x k, all by columns.
+// dcol's own kernel rather than the BLAS: two factorisations run at once when one is made ahead,
+// and a BLAS need not be safe for that (Debian's serial OpenBLAS is not). Blocks of 8 rows by 4
+// columns are summed in registers, each over the whole k, then subtracted.
+DCOL_VECTOR_CLONES void lower_rank_update(int n, int k, const double* a, int lda, const double* w,
+                                          int ldw, double* c, int ldc) {
+  constexpr int kRows = 8;
+  constexpr int kColumns = 4;
+  auto entry = [&](int i, int j) {
+    double sum = 0.0;
+    for (int p = 0; p < k; ++p)
+      sum += a[static_cast<long>(p) * lda + i] * w[static_cast<long>(p) * ldw + j];
+    c[static_cast<long>(j) * ldc + i] -= sum;
+  };
+  int j0 = 0;
+  for (; j0 + kColumns <= n; j0 += kColumns) {
+    int i0 = j0;
+    for (; i0 + kRows <= n; i0 += kRows) {
+      double sum[kColumns][kRows] = {};
+      for (int p = 0; p < k; ++p) {
+        const double* ap = a + static_cast<long>(p) * lda + i0;
+        const double* wp = w + static_cast<long>(p) * ldw + j0;
+        for (int jj = 0; jj < kColumns; ++jj) {
+          for (int ii = 0; ii < kRows; ++ii) sum[jj][ii] += ap[ii] * wp[jj];
+        }
+      }
+      for (int jj = 0; jj < kColumns; ++jj) {
+        double* cj = c + static_cast<long>(j0 + jj) * ldc + i0;
+        for (int ii = 0; ii < kRows; ++ii) cj[ii] -= sum[jj][ii];
+      }
+    }
+    for (int j = j0; j < j0 + kColumns; ++j) {
+      for (int i = std::max(i0, j); i < n; ++i) entry(i, j);
+    }
+  }
+  for (int j = j0; j < n; ++j) {
+    for (int i = j; i < n; ++i) entry(i, j);
+  }
 }
 
 }  // namespace
@@ -521,11 +556,10 @@ DCOL_VECTOR_CLONES SparseLdlt::Status SparseLdlt::factor_front(int s, bool root)
   front.eliminated = eliminated;
   delayed_ += nfs - eliminated;
 
-  // The update of the rows below: C -= L_R (L_R D)ᵀ (BLAS; its upper triangle is not used).
+  // The update of the rows below: C -= L_R (L_R D)ᵀ, its lower triangle.
   if (nr > 0 && eliminated > 0) {
-    const double minus_one = -1.0, one = 1.0;
-    dgemm_("N", "T", &nr, &nr, &eliminated, &minus_one, f + nfs, &nf, weighted_.data(), &nr, &one,
-           f + static_cast<long>(nfs) * nf + nfs, &nf, 1, 1);
+    lower_rank_update(nr, eliminated, f + nfs, nf, weighted_.data(), nr,
+                      f + static_cast<long>(nfs) * nf + nfs, nf);
   }
 
   front.values_offset = static_cast<long>(factor_.size());

@@ -505,6 +505,37 @@ std::string json_text(const std::string& file, const std::vector<std::string>& p
   return n.as<std::string>();
 }
 
+// result.json says what factorising ahead did: on the hypersensitive problem Ipopt corrects the
+// inertia in some iterations, so systems are predicted and some asked for; switched off, none.
+TEST(CliSolve, TheResultCountsTheSystemsFactorisedAhead) {
+  const std::string dir = temp_dir("kkt_forecast");
+  const std::string file = read_text(problem("hypersensitive.yaml"));
+  const std::string solver_key = "solver: {tolerance: 1e-10,";
+  ASSERT_NE(file.find(solver_key), std::string::npos);
+  std::string off = file;
+  off.replace(off.find(solver_key), solver_key.size(),
+              "solver: {factorise_ahead: false, tolerance: 1e-10,");
+  write_text(dir + "/off.yaml", off);
+  ASSERT_EQ(
+      run({"solve", problem("hypersensitive.yaml"), "-o", dir + "/on", "-q", "--no-plots"}).code,
+      0);
+  ASSERT_EQ(run({"solve", dir + "/off.yaml", "-o", dir + "/off", "-q", "--no-plots"}).code, 0);
+  auto counts = [&](const std::string& run_dir) {
+    std::vector<double> c;
+    for (const char* key : {"predicted", "used", "factorised_ahead"}) {
+      c.push_back(json_number(run_dir + "/result.json", {"solver", "kkt_forecast", key}));
+    }
+    return c;
+  };
+  const std::vector<double> on = counts(dir + "/on"), none = counts(dir + "/off");
+  EXPECT_GE(on[0], 1);
+  EXPECT_GE(on[1], 1);
+  EXPECT_LE(on[1], on[0]);
+  EXPECT_LE(on[2], on[0]);
+  EXPECT_EQ(none, std::vector<double>({0, 0, 0}));
+  EXPECT_FALSE(YAML::LoadFile(dir + "/off/result.json")["solver"]["factorise_ahead"].as<bool>());
+}
+
 TEST(CliRefinement, RoundsUntilTheToleranceIsMet) {
   const std::string dir = temp_dir("refine");
   write_text(dir + "/p.yaml",

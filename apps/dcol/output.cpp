@@ -323,6 +323,12 @@ OutputReport write_outputs(const io::ProblemFile& file, const solution::Solution
     w.field("hessian", s.exact_hessian ? "exact" : "limited-memory");
     w.field("linear_solver", nlp::to_string(s.linear_solver));
     w.field("factorise_ahead", s.factorise_ahead);
+    // What factorising ahead did in the last NLP solved (a refined stage's last round).
+    w.key("kkt_forecast").begin_object();
+    w.field("predicted", solution.predicted_systems);
+    w.field("used", solution.predicted_systems_used);
+    w.field("factorised_ahead", solution.factorised_ahead);
+    w.end_object();
     w.key("ipopt").begin_object();
     for (const auto& [name, value] : s.ipopt) {
       w.key(name);

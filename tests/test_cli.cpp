@@ -961,6 +961,8 @@ TEST(CliShuttle, MainJobWritesThePapersFigures) {
   const CliRun r = run({"solve", problem("shuttle/min_time.yaml"), "-o", dir, "-q"});
   ASSERT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_NEAR(json_number(dir + "/result.json", {"objective"}) / 83.8234502591, 1.0, 1e-4);
+  // The counts of factorising ahead are the last refinement round's (30 predicted, 27 used).
+  EXPECT_GE(json_number(dir + "/result.json", {"solver", "kkt_forecast", "used"}), 10);
   const auto curves = [](const std::string& svg) {
     int n = 0;
     for (std::size_t at = svg.find("stroke-width=\"1.5\""); at != std::string::npos;

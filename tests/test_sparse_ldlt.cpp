@@ -257,7 +257,11 @@ TEST(SparseLdlt, LargeFrontsMatchDenseInertiaAndSolution) {
 
 // Two factorisations at once (as when one is made ahead on another thread) give the same bits
 // as one alone: the solver keeps no state outside its object, and its dense kernels are its own
-// (a BLAS need not be safe to call from two threads: Debian's serial OpenBLAS is not).
+// (a BLAS need not be safe to call from two threads: Debian's serial OpenBLAS is not). Whether the
+// threads overlap depends on the scheduler, so a shared state would fail this test often (with
+// OpenBLAS's dgemm about 105 of 150 solves per thread differed, in 12 of 20 runs on a loaded
+// host) but not always; the ctest kkt_solver_calls_no_blas says deterministically that the
+// library does not call the BLAS's level 3.
 TEST(SparseLdlt, TwoThreadsFactoriseBitForBitAsOne) {
   std::mt19937 rng(11);
   const int n = 600, m = 400;

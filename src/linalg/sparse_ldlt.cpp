@@ -192,7 +192,8 @@ DCOL_ALWAYS_INLINE inline PivotCandidate evaluate_pivot(const double* panel, int
 // C -= A Wᵀ on the lower triangle of the n x n matrix C, where A and W are n x k, all by columns.
 // dcol's own kernel rather than the BLAS: two factorisations run at once when one is made ahead,
 // and a BLAS need not be safe for that (Debian's serial OpenBLAS is not). Blocks of 8 rows by 4
-// columns are summed in registers, each over the whole k, then subtracted.
+// columns are summed in registers, each over the whole k, then subtracted; the blocks on the
+// diagonal also update the entries just above it, which nothing reads.
 DCOL_VECTOR_CLONES void lower_rank_update(int n, int k, const double* a, int lda, const double* w,
                                           int ldw, double* c, int ldc) {
   constexpr int kRows = 8;
@@ -556,7 +557,7 @@ DCOL_VECTOR_CLONES SparseLdlt::Status SparseLdlt::factor_front(int s, bool root)
   front.eliminated = eliminated;
   delayed_ += nfs - eliminated;
 
-  // The update of the rows below: C -= L_R (L_R D)ᵀ, its lower triangle.
+  // The update of the rows below: C -= L_R (L_R D)ᵀ, its lower triangle (the upper is not used).
   if (nr > 0 && eliminated > 0) {
     lower_rank_update(nr, eliminated, f + nfs, nf, weighted_.data(), nr,
                       f + static_cast<long>(nfs) * nf + nfs, nf);

@@ -74,14 +74,14 @@ dcol_add_test(seed_projection)
 dcol_add_test(seed_manipulator)
 dcol_add_test(planar_obstacles)
 
-# The exported CMake package, used by a downstream project.
 # The KKT solver's dense kernels are dcol's own: two factorisations run at once when one is made
 # ahead, and a BLAS need not be safe for that (Debian's serial OpenBLAS is not). The libraries
 # must not call the BLAS's level 3; unlike the two-thread test, this does not depend on timing.
 add_test(NAME kkt_solver_calls_no_blas
-         COMMAND sh -c "! nm -D --undefined-only \"$1\" \"$2\" | grep -E ' (dgemm|dsymm|dsyrk|dsyr2k|dtrmm|dtrsm)_$'"
+         COMMAND sh -c "symbols=$(nm -D --undefined-only \"$1\" \"$2\") && ! printf '%s\\n' \"$symbols\" | grep -E ' (dgemm|dsymm|dsyrk|dsyr2k|dtrmm|dtrsm)_$'"
                  sh $<TARGET_FILE:dcol> $<TARGET_FILE:dcol_pardiso>)
 
+# The exported CMake package, used by a downstream project.
 add_test(NAME package_downstream
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/run.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(package_downstream PROPERTIES TIMEOUT 600)

@@ -38,9 +38,7 @@ solution::Solution extract_solution(const Transcription& nlp, const nlp::SolveRe
   s.wall_seconds = result.wall_seconds;
   s.evaluation_seconds = result.evaluation_seconds;
   s.primal_infeasibility = result.primal_infeasibility;
-  s.predicted_systems = static_cast<int>(result.predicted_systems);
-  s.predicted_systems_used = static_cast<int>(result.predicted_systems_used);
-  s.factorised_ahead = static_cast<int>(result.factorised_ahead);
+  s.kkt_forecast = result.kkt_forecast;
   s.nlp = result.solution;
   s.parameters = x.segment(layout.parameter, layout.num_parameters);
   for (const auto& p : problem.parameters()) s.parameter_names.push_back(p.name);

@@ -45,15 +45,15 @@ TEST(FactoriseAhead, TheSolveDependsNeitherOnTimingNorOnThreads) {
     EXPECT_EQ(r->objective, first.objective);
     EXPECT_EQ(r->iterations, first.iterations);
     EXPECT_EQ((r->solution.x - first.solution.x).cwiseAbs().maxCoeff(), 0.0);
-    EXPECT_EQ(r->predicted_systems, first.predicted_systems);
-    EXPECT_EQ(r->predicted_systems_used, first.predicted_systems_used);
+    EXPECT_EQ(r->kkt_forecast.predicted, first.kkt_forecast.predicted);
+    EXPECT_EQ(r->kkt_forecast.used, first.kkt_forecast.used);
   }
-  EXPECT_GT(first.predicted_systems_used, 0);
-  EXPECT_LE(first.predicted_systems_used, first.predicted_systems);
-  EXPECT_LE(first.factorised_ahead, first.predicted_systems);
-  EXPECT_EQ(single.factorised_ahead, 0);
-  EXPECT_EQ(plain.predicted_systems, 0);
-  EXPECT_EQ(plain.factorised_ahead, 0);
+  EXPECT_GT(first.kkt_forecast.used, 0);
+  EXPECT_LE(first.kkt_forecast.used, first.kkt_forecast.predicted);
+  EXPECT_LE(first.kkt_forecast.factorised_ahead, first.kkt_forecast.predicted);
+  EXPECT_EQ(single.kkt_forecast.factorised_ahead, 0);
+  EXPECT_EQ(plain.kkt_forecast.predicted, 0);
+  EXPECT_EQ(plain.kkt_forecast.factorised_ahead, 0);
   EXPECT_NEAR(plain.objective, first.objective, 1e-9 * std::abs(first.objective));
 }
 

@@ -190,9 +190,9 @@ class PardisoForecast : public PardisoInterface {
   // The first system of a new iteration; true when its shifted copy was factorised ahead.
   bool first_system() {
     ++forecast_.iteration;
-    const long before = forecast_.factorised_ahead;
+    const long before = forecast_.counts.factorised_ahead;
     factorise_and_solve(c_.a);
-    return forecast_.factorised_ahead == before + 1;
+    return forecast_.counts.factorised_ahead == before + 1;
   }
   // Until the other thread takes the work ahead (it may be busy elsewhere).
   bool first_system_ahead() {
@@ -216,23 +216,23 @@ TEST_F(PardisoForecast, FactorisesThePredictedSystemAheadAndUsesItOnlyForThatSys
 
   ASSERT_TRUE(first_system_ahead()) << "the other thread never took the factorisation ahead";
   factorise_and_solve(shifted(shift, 0));
-  EXPECT_EQ(forecast_.used, 1);
+  EXPECT_EQ(forecast_.counts.used, 1);
   ASSERT_TRUE(first_system_ahead());
   factorise_and_solve(shifted(shift, 64));  // Ipopt's rounding of the shifted diagonal
-  EXPECT_EQ(forecast_.used, 2);
+  EXPECT_EQ(forecast_.counts.used, 2);
   ASSERT_TRUE(first_system_ahead());
   factorise_and_solve(shifted(shift, 4096));  // another shift
-  EXPECT_EQ(forecast_.used, 2);
+  EXPECT_EQ(forecast_.counts.used, 2);
   ASSERT_TRUE(first_system_ahead());
   std::vector<double> other = shifted(shift, 0);
   other[c_.diagonal(c_.n - 1)] += 0.5;  // a row outside the shifted ones
   factorise_and_solve(other);
-  EXPECT_EQ(forecast_.used, 2);
+  EXPECT_EQ(forecast_.counts.used, 2);
 
   // A second request in the same iteration, an iteration after one without a shift, or a system
   // of another size predicts nothing; a new analysis forgets the prediction.
   ASSERT_TRUE(first_system_ahead());
-  const long predicted = forecast_.predicted;
+  const long predicted = forecast_.counts.predicted;
   factorise_and_solve(shifted(shift, 4096));
   factorise_and_solve(shifted(shift, 0));
   forecast_.last_iteration_shift = 0.0;
@@ -240,13 +240,13 @@ TEST_F(PardisoForecast, FactorisesThePredictedSystemAheadAndUsesItOnlyForThatSys
   forecast_.last_iteration_shift = 0.3;
   forecast_.system_size = c_.n + 1;
   first_system();
-  EXPECT_EQ(forecast_.predicted, predicted);
-  EXPECT_EQ(forecast_.used, 2);
+  EXPECT_EQ(forecast_.counts.predicted, predicted);
+  EXPECT_EQ(forecast_.counts.used, 2);
   forecast_.system_size = c_.n;
   ASSERT_TRUE(first_system_ahead());
   ASSERT_EQ(run(11, nullptr, 0), 0);
   factorise_and_solve(shifted(shift, 0));
-  EXPECT_EQ(forecast_.used, 2);
+  EXPECT_EQ(forecast_.counts.used, 2);
 }
 
 // Without another thread the prediction is factorised when it is asked for: the same results and
@@ -263,9 +263,9 @@ TEST_F(PardisoForecast, WithoutAnotherThreadThePredictionIsFactorisedWhenAskedFo
   const dcol::linalg::KktForecastScope scope(&forecast_);
   ASSERT_EQ(run(11, nullptr, 0), 0);
   EXPECT_FALSE(first_system());
-  EXPECT_EQ(forecast_.predicted, 1);
+  EXPECT_EQ(forecast_.counts.predicted, 1);
   EXPECT_EQ(factorise_and_solve(shifted(shift, 16)), exact);
-  EXPECT_EQ(forecast_.used, 1);
+  EXPECT_EQ(forecast_.counts.used, 1);
 }
 
 }  // namespace

@@ -324,10 +324,11 @@ OutputReport write_outputs(const io::ProblemFile& file, const solution::Solution
     w.field("linear_solver", nlp::to_string(s.linear_solver));
     w.field("factorise_ahead", s.factorise_ahead);
     // What factorising ahead did in the last NLP solved (a refined stage's last round).
+    const linalg::KktForecastCounts& counts = solution.kkt_forecast;
     w.key("kkt_forecast").begin_object();
-    w.field("predicted", solution.predicted_systems);
-    w.field("used", solution.predicted_systems_used);
-    w.field("factorised_ahead", solution.factorised_ahead);
+    w.field("predicted", static_cast<int>(counts.predicted));
+    w.field("used", static_cast<int>(counts.used));
+    w.field("factorised_ahead", static_cast<int>(counts.factorised_ahead));
     w.end_object();
     w.key("ipopt").begin_object();
     for (const auto& [name, value] : s.ipopt) {

@@ -114,7 +114,7 @@ SparseLdlt::Status factorise(Handle& h, int n, const double* values) {
     const bool ready = h.ahead_ready;
     h.ahead_ready = false;
     if (is_forecast(h, values)) {
-      if (forecast != nullptr) ++forecast->used;
+      if (forecast != nullptr) ++forecast->counts.used;
       if (ready) {
         std::swap(h.solver, h.ahead);
         return SparseLdlt::Status::kSuccess;
@@ -133,7 +133,7 @@ SparseLdlt::Status factorise(Handle& h, int n, const double* values) {
   const double shift = forecast->next_shift();
   for (const int k : h.shifted) h.forecast[k] += shift;
   h.predicted = true;
-  ++forecast->predicted;
+  ++forecast->counts.predicted;
   dcol::ThreadPool* pool = forecast->pool;
   if (pool == nullptr || pool->size() < 2) return h.solver.factorise(values);
   SparseLdlt::Status status = SparseLdlt::Status::kNotAnalysed;
@@ -154,7 +154,7 @@ SparseLdlt::Status factorise(Handle& h, int n, const double* values) {
   });
   if (ahead_status == SparseLdlt::Status::kSuccess) {
     h.ahead_ready = true;
-    ++forecast->factorised_ahead;
+    ++forecast->counts.factorised_ahead;
   }
   return status;
 }

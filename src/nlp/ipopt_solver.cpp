@@ -426,9 +426,7 @@ SolveResult IpoptSolver::solve(Problem& problem, const StartPoint& start) const 
     const linalg::KktForecastScope scope(posted);
     status = app->OptimizeTNLP(tnlp);
   }
-  result.predicted_systems = forecast.predicted;
-  result.predicted_systems_used = forecast.used;
-  result.factorised_ahead = forecast.factorised_ahead;
+  result.kkt_forecast = forecast.counts;
   result.wall_seconds = seconds_since(t0);
   result.evaluation_seconds = tnlp->evaluation_seconds();
   result.solver_seconds = result.wall_seconds - result.evaluation_seconds;

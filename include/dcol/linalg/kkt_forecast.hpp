@@ -20,6 +20,15 @@ class ThreadPool;
 
 namespace dcol::linalg {
 
+// What factorising ahead did: systems predicted, requests that were a predicted system (their
+// factorisation is the prediction's), and predictions factorised ahead, on another thread, before
+// the request (this one depends on timing).
+struct KktForecastCounts {
+  long predicted = 0;
+  long used = 0;
+  long factorised_ahead = 0;
+};
+
 struct KktForecast {
   int system_size = 0;              // rows of the systems the forecast is about
   int shifted_rows = 0;             // the shift applies to the diagonal of rows [0, shifted_rows)
@@ -29,11 +38,7 @@ struct KktForecast {
   double last_iteration_shift = 0;  // the shift of the last iteration, 0 when it needed none
   ThreadPool* pool = nullptr;       // where the next system may be factorised (null: not ahead)
 
-  // Systems predicted, requests that were a predicted system (their factorisation is the
-  // prediction's), and predictions factorised ahead, on another thread, before the request.
-  long predicted = 0;
-  long used = 0;
-  long factorised_ahead = 0;
+  KktForecastCounts counts;
 
   // The shift of the iteration's second system, when the last iteration needed one.
   double next_shift() const { return std::max(min_shift, last_iteration_shift * decrease); }

@@ -11,6 +11,7 @@
 #include <variant>
 
 #include "dcol/core/types.hpp"
+#include "dcol/linalg/kkt_forecast.hpp"
 #include "dcol/nlp/problem.hpp"
 
 namespace dcol::nlp {
@@ -96,13 +97,9 @@ struct SolveResult {
   double solver_seconds = 0.0;      // wall_seconds - evaluation_seconds
   double primal_infeasibility = 0.0;
   double dual_infeasibility = 0.0;
-  StartPoint solution;   // x and multipliers: a warm start for the next solve
-  VectorXd constraints;  // g(x)
-  // KKT systems predicted (SolverOptions::factorise_ahead), the requests that were one of them,
-  // and the predictions factorised ahead on another thread (these depend on timing).
-  long predicted_systems = 0;
-  long predicted_systems_used = 0;
-  long factorised_ahead = 0;
+  StartPoint solution;                     // x and multipliers: a warm start for the next solve
+  VectorXd constraints;                    // g(x)
+  linalg::KktForecastCounts kkt_forecast;  // with SolverOptions::factorise_ahead
 };
 
 class IpoptSolver {

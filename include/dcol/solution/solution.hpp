@@ -58,12 +58,7 @@ struct Solution {
   double wall_seconds = 0.0;        // the solver's run
   double evaluation_seconds = 0.0;  // of which inside function and derivative evaluations
   double primal_infeasibility = 0.0;
-  // With factorising ahead (nlp::SolverOptions::factorise_ahead): the KKT systems predicted, the
-  // requests that were one of them, and the predictions factorised on another thread before
-  // they were asked for.
-  int predicted_systems = 0;
-  int predicted_systems_used = 0;
-  int factorised_ahead = 0;
+  linalg::KktForecastCounts kkt_forecast;  // with nlp::SolverOptions::factorise_ahead
   std::vector<PhaseTrajectory> phases;
   std::vector<std::string> parameter_names;
   VectorXd parameters;

@@ -314,35 +314,59 @@ std::string plot_format_value(Arguments& args) {
   return v;
 }
 
+// A command's option loop: the options every command has, then `specific` (false for an option
+// it does not know), then the one positional argument into `slot`. Returns whether help was asked.
+template <class Specific>
+bool parse_options(Arguments& args, const std::vector<std::string>& known, Verbosity& verbosity,
+                   std::string& slot, const char* what, Specific specific) {
+  bool help = false;
+  while (!args.done()) {
+    const std::string a = args.next();
+    if (common_option(a, args, verbosity, help) || specific(a)) continue;
+    if (a.size() > 1 && a[0] == '-') unknown_option(a, known);
+    positional(slot, a, what);
+  }
+  return help;
+}
+
+// -o/--output and, where the command has them (not null), --no-plots and --plot-format.
+template <class FormatSlot>
+bool output_option(const std::string& a, Arguments& args, std::string& output, bool* no_plots,
+                   FormatSlot* plot_format) {
+  if (a == "-o" || a == "--output") {
+    output = args.value();
+  } else if (no_plots != nullptr && a == "--no-plots") {
+    args.no_value();
+    *no_plots = true;
+  } else if (plot_format != nullptr && a == "--plot-format") {
+    *plot_format = plot_format_value(args);
+  } else {
+    return false;
+  }
+  return true;
+}
+
 int parse_solve(Arguments& args, std::ostream& out, std::ostream& err) {
   SolveArgs s;
-  bool help = false;
   const std::vector<std::string> known = {
       "--output", "--scheme",  "--intervals", "--tolerance",  "--max-iterations",
       "--ipopt",  "--threads", "--no-plots",  "--jobs",       "--members",
       "--quiet",  "--verbose", "--help",      "--plot-format"};
-  while (!args.done()) {
-    const std::string a = args.next();
-    if (common_option(a, args, s.verbosity, help) || override_option(a, args, s.overrides)) {
-      continue;
-    }
-    if (a == "-j" || a == "--jobs") {
-      s.jobs = args.integer(1, 1024);
-    } else if (a == "--members") {
-      member_range(args.value(), s);
-    } else if (a == "-o" || a == "--output") {
-      s.output = args.value();
-    } else if (a == "--no-plots") {
-      args.no_value();
-      s.no_plots = true;
-    } else if (a == "--plot-format") {
-      s.plot_format = plot_format_value(args);
-    } else if (a.size() > 1 && a[0] == '-') {
-      unknown_option(a, known);
-    } else {
-      positional(s.file, a, "the problem file");
-    }
-  }
+  const bool help = parse_options(
+      args, known, s.verbosity, s.file, "the problem file", [&](const std::string& a) {
+        if (override_option(a, args, s.overrides) ||
+            output_option(a, args, s.output, &s.no_plots, &s.plot_format)) {
+          return true;
+        }
+        if (a == "-j" || a == "--jobs") {
+          s.jobs = args.integer(1, 1024);
+        } else if (a == "--members") {
+          member_range(args.value(), s);
+        } else {
+          return false;
+        }
+        return true;
+      });
   if (help) {
     out << kSolveHelp;
     return kSolved;
@@ -353,24 +377,21 @@ int parse_solve(Arguments& args, std::ostream& out, std::ostream& err) {
 
 int parse_check(Arguments& args, std::ostream& out, std::ostream& err) {
   CheckArgs c;
-  bool help = false;
   const std::vector<std::string> known = {"--scheme", "--intervals", "--threshold", "--worst",
                                           "--quiet",  "--verbose",   "--help"};
-  while (!args.done()) {
-    const std::string a = args.next();
-    if (common_option(a, args, c.verbosity, help)) continue;
-    if (a == "--scheme" || a == "--intervals") {
-      override_option(a, args, c.overrides);
-    } else if (a == "--threshold") {
-      c.threshold = args.number();
-    } else if (a == "--worst") {
-      c.worst = args.integer(0, 1000);
-    } else if (a.size() > 1 && a[0] == '-') {
-      unknown_option(a, known);
-    } else {
-      positional(c.file, a, "the problem file");
-    }
-  }
+  const bool help = parse_options(args, known, c.verbosity, c.file, "the problem file",
+                                  [&](const std::string& a) {
+                                    if (a == "--scheme" || a == "--intervals") {
+                                      override_option(a, args, c.overrides);
+                                    } else if (a == "--threshold") {
+                                      c.threshold = args.number();
+                                    } else if (a == "--worst") {
+                                      c.worst = args.integer(0, 1000);
+                                    } else {
+                                      return false;
+                                    }
+                                    return true;
+                                  });
   if (help) {
     out << kCheckHelp;
     return kSolved;
@@ -381,25 +402,12 @@ int parse_check(Arguments& args, std::ostream& out, std::ostream& err) {
 
 int parse_seed(Arguments& args, std::ostream& out, std::ostream& err) {
   SeedArgs s;
-  bool help = false;
   const std::vector<std::string> known = {"--output", "--no-plots", "--plot-format",
                                           "--quiet",  "--verbose",  "--help"};
-  while (!args.done()) {
-    const std::string a = args.next();
-    if (common_option(a, args, s.verbosity, help)) continue;
-    if (a == "-o" || a == "--output") {
-      s.output = args.value();
-    } else if (a == "--no-plots") {
-      args.no_value();
-      s.no_plots = true;
-    } else if (a == "--plot-format") {
-      s.plot_format = plot_format_value(args);
-    } else if (a.size() > 1 && a[0] == '-') {
-      unknown_option(a, known);
-    } else {
-      positional(s.file, a, "the problem file");
-    }
-  }
+  const bool help = parse_options(
+      args, known, s.verbosity, s.file, "the problem file", [&](const std::string& a) {
+        return output_option(a, args, s.output, &s.no_plots, &s.plot_format);
+      });
   if (help) {
     out << kSeedHelp;
     return kSolved;
@@ -410,22 +418,12 @@ int parse_seed(Arguments& args, std::ostream& out, std::ostream& err) {
 
 int parse_plot(Arguments& args, std::ostream& out, std::ostream& err) {
   PlotArgs p;
-  bool help = false;
   const std::vector<std::string> known = {"--output", "--plot-format", "--quiet", "--verbose",
                                           "--help"};
-  while (!args.done()) {
-    const std::string a = args.next();
-    if (common_option(a, args, p.verbosity, help)) continue;
-    if (a == "-o" || a == "--output") {
-      p.output = args.value();
-    } else if (a == "--plot-format") {
-      p.plot_format = plot_format_value(args);
-    } else if (a.size() > 1 && a[0] == '-') {
-      unknown_option(a, known);
-    } else {
-      positional(p.result, a, "the result folder");
-    }
-  }
+  const bool help = parse_options(
+      args, known, p.verbosity, p.result, "the result folder", [&](const std::string& a) {
+        return output_option(a, args, p.output, nullptr, &p.plot_format);
+      });
   if (help) {
     out << kPlotHelp;
     return kSolved;
@@ -436,26 +434,22 @@ int parse_plot(Arguments& args, std::ostream& out, std::ostream& err) {
 
 int parse_simulate(Arguments& args, std::ostream& out, std::ostream& err) {
   SimulateArgs s;
-  bool help = false;
   const std::vector<std::string> known = {"--output", "--rtol",    "--atol", "--samples",
                                           "--quiet",  "--verbose", "--help"};
-  while (!args.done()) {
-    const std::string a = args.next();
-    if (common_option(a, args, s.verbosity, help)) continue;
-    if (a == "-o" || a == "--output") {
-      s.output = args.value();
-    } else if (a == "--rtol") {
-      s.relative_tolerance = args.number();
-    } else if (a == "--atol") {
-      s.absolute_tolerance = args.number();
-    } else if (a == "--samples") {
-      s.samples_per_interval = args.integer(1, 1000);
-    } else if (a.size() > 1 && a[0] == '-') {
-      unknown_option(a, known);
-    } else {
-      positional(s.result, a, "the result");
-    }
-  }
+  const bool help =
+      parse_options(args, known, s.verbosity, s.result, "the result", [&](const std::string& a) {
+        if (output_option<std::string>(a, args, s.output, nullptr, nullptr)) return true;
+        if (a == "--rtol") {
+          s.relative_tolerance = args.number();
+        } else if (a == "--atol") {
+          s.absolute_tolerance = args.number();
+        } else if (a == "--samples") {
+          s.samples_per_interval = args.integer(1, 1000);
+        } else {
+          return false;
+        }
+        return true;
+      });
   if (help) {
     out << kSimulateHelp;
     return kSolved;

@@ -1107,6 +1107,64 @@ TEST(CliCheck, FailsAndNamesTheEntryWhenADerivativeIsWrong) {
   EXPECT_THAT(r.out, Not(HasSubstr("gradient: largest error 0.5")));
 }
 
+// A double integrator with x' = v + v^2 / 4, whose Hessian is wrong: either the value of
+// d2(x')/dv2 is half the true 1/2, or the entry is missing from the pattern.
+class WrongHessian final : public dcol::ad::FunctionImpl {
+ public:
+  explicit WrongHessian(bool in_pattern) : FunctionImpl("wrong curvature", 4, 2) {
+    jacobian_pattern_ = {{0, 1}, {1, 2}};
+    if (in_pattern) hessian_pattern_ = {{1, 1}};
+  }
+  std::unique_ptr<dcol::ad::FunctionWorkspace> make_workspace() const override {
+    return std::make_unique<dcol::ad::FunctionWorkspace>();
+  }
+  void eval(dcol::ad::FunctionWorkspace&, const double* z, double* out) const override {
+    out[0] = z[1] + 0.25 * z[1] * z[1];
+    out[1] = z[2];
+  }
+  void jacobian(dcol::ad::FunctionWorkspace& ws, const double* z, double* out,
+                double* jac) const override {
+    eval(ws, z, out);
+    jac[0] = 1.0 + 0.5 * z[1];
+    jac[1] = 1.0;
+  }
+  void hessian(dcol::ad::FunctionWorkspace&, const double*, const double* weights,
+               double* hess) const override {
+    if (!hessian_pattern_.empty()) hess[0] = 0.25 * weights[0];
+  }
+};
+
+TEST(CliCheck, FailsOnAWrongHessianValueAndOnAHessianEntryOutsideThePattern) {
+  for (const bool in_pattern : {true, false}) {
+    SCOPED_TRACE(in_pattern ? "wrong value" : "missing entry");
+    dcol::io::BuiltinModel m;
+    m.name = in_pattern ? "test_wrong_hessian_value" : "test_wrong_hessian_pattern";
+    m.make = [in_pattern](const dcol::io::ModelArguments&) {
+      dcol::ocp::Problem p = dcol::models::double_integrator_min_energy();
+      p.phase(0).set_dynamics(dcol::ad::VectorFunction(std::make_shared<WrongHessian>(in_pattern)));
+      return p;
+    };
+    auto& registry = dcol::io::ModelRegistry::builtin();
+    if (registry.find(m.name) == nullptr) registry.add(m);
+    const std::string dir = temp_dir(m.name);
+    write_text(dir + "/p.yaml", "model: " + m.name + "\ngrid: {intervals: 3}\n");
+    const CliRun r = run({"check", dir + "/p.yaml", "--worst", "1"});
+    EXPECT_EQ(r.code, 1) << r.out << r.err;
+    EXPECT_THAT(r.out, HasSubstr("check FAILED"));
+    EXPECT_THAT(r.out, HasSubstr("  Jacobian: largest error "));
+    EXPECT_THAT(r.out, Not(HasSubstr("Jacobian: largest error 0.1")));
+    EXPECT_THAT(r.out, HasSubstr("  Hessian: largest error "));
+    EXPECT_THAT(r.out, HasSubstr("> threshold 1e-06\n    "));
+    EXPECT_THAT(r.out, HasSubstr("d2 L / d phase 'motion' state 'v' at "));
+    if (in_pattern) {
+      EXPECT_THAT(r.out, Not(HasSubstr("(outside the pattern)")));
+    } else {
+      EXPECT_THAT(r.out, HasSubstr("exact 0, difference "));
+      EXPECT_THAT(r.out, HasSubstr("(outside the pattern)"));
+    }
+  }
+}
+
 TEST(CliCheck, ReportsEvaluationFailuresAtTheGuess) {
   const std::string dir = temp_dir("checknan");
   write_text(dir + "/p.yaml", R"(phases:

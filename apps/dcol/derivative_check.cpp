@@ -82,6 +82,34 @@ DerivativeReport check_derivatives(nlp::Problem& problem, const VectorXd& x, int
   const double step = std::cbrt(std::numeric_limits<double>::epsilon());
   VectorXd xp = x, xm = x, gp(m), gm(m), lp(n), lm(n), dense_j(m), dense_h(n);
   std::vector<char> in_j(static_cast<std::size_t>(m)), in_h(static_cast<std::size_t>(n));
+  // Column j of a sparse derivative (rows from `first_row` on) against central differences of
+  // what it differentiates; entries outside the pattern are reported where the difference is not 0.
+  auto compare_column = [&](Kind kind, int j, int first_row,
+                            const std::vector<std::pair<int, int>>& column, const VectorXd& values,
+                            const VectorXd& plus, const VectorXd& minus, double width,
+                            VectorXd& dense, std::vector<char>& in_pattern) {
+    dense.setZero();
+    std::fill(in_pattern.begin(), in_pattern.end(), 0);
+    for (const auto& [row, k] : column) {
+      dense[row] = values[k];
+      in_pattern[row] = 1;
+    }
+    const int slot = static_cast<int>(kind);
+    for (int i = first_row; i < static_cast<int>(dense.size()); ++i) {
+      const double d = (plus[i] - minus[i]) / width;
+      if (!in_pattern[i] && d == 0.0) continue;
+      DerivativeEntry e;
+      e.kind = kind;
+      e.row = i;
+      e.col = j;
+      e.analytic = dense[i];
+      e.difference = d;
+      e.in_pattern = in_pattern[i] != 0;
+      e.error = entry_error(e.analytic, e.difference);
+      report.max_error[slot] = std::max(report.max_error[slot], e.error);
+      keep_worst(report.worst[slot], e, worst_count);
+    }
+  };
   for (const int j : columns) {
     const double h = step * std::max(1.0, std::abs(x[j]));
     xp[j] = x[j] + h;
@@ -108,47 +136,8 @@ DerivativeReport check_derivatives(nlp::Problem& problem, const VectorXd& x, int
     report.max_error[0] = std::max(report.max_error[0], e.error);
     keep_worst(report.worst[0], e, worst_count);
 
-    dense_j.setZero();
-    std::fill(in_j.begin(), in_j.end(), 0);
-    for (const auto& [row, k] : jcol[j]) {
-      dense_j[row] = jac[k];
-      in_j[row] = 1;
-    }
-    for (int i = 0; i < m; ++i) {
-      const double d = (gp[i] - gm[i]) / width;
-      if (!in_j[i] && d == 0.0) continue;
-      DerivativeEntry je;
-      je.kind = Kind::kJacobian;
-      je.row = i;
-      je.col = j;
-      je.analytic = dense_j[i];
-      je.difference = d;
-      je.in_pattern = in_j[i] != 0;
-      je.error = entry_error(je.analytic, je.difference);
-      report.max_error[1] = std::max(report.max_error[1], je.error);
-      keep_worst(report.worst[1], je, worst_count);
-    }
-
-    dense_h.setZero();
-    std::fill(in_h.begin(), in_h.end(), 0);
-    for (const auto& [row, k] : hcol[j]) {
-      dense_h[row] = hess[k];
-      in_h[row] = 1;
-    }
-    for (int i = j; i < n; ++i) {
-      const double d = (lp[i] - lm[i]) / width;
-      if (!in_h[i] && d == 0.0) continue;
-      DerivativeEntry he;
-      he.kind = Kind::kHessian;
-      he.row = i;
-      he.col = j;
-      he.analytic = dense_h[i];
-      he.difference = d;
-      he.in_pattern = in_h[i] != 0;
-      he.error = entry_error(he.analytic, he.difference);
-      report.max_error[2] = std::max(report.max_error[2], he.error);
-      keep_worst(report.worst[2], he, worst_count);
-    }
+    compare_column(Kind::kJacobian, j, 0, jcol[j], jac, gp, gm, width, dense_j, in_j);
+    compare_column(Kind::kHessian, j, j, hcol[j], hess, lp, lm, width, dense_h, in_h);
   }
   return report;
 }

@@ -3,8 +3,13 @@
 // random points; plus the layout and the pattern's structure.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <atomic>
+#include <memory>
 #include <random>
+#include <string>
 
+#include "dcol/ad/function.hpp"
 #include "dcol/models/validation.hpp"
 #include "dcol/transcription/transcription.hpp"
 
@@ -286,6 +291,83 @@ TEST(Threads, AFailingPointIsReportedAsInSerial) {
   EXPECT_EQ(serial.last_error(), parallel.last_error());
   EXPECT_NE(serial.last_error().find("node 7"), std::string::npos) << serial.last_error();
   EXPECT_THROW(parallel.set_threads(-1), dcol::InputError);
+}
+
+// Double-integrator dynamics (x' = v, v' = u + u^2 / 2) that keep a memo of the point of each
+// Jacobian and count the Hessians that find the memo of their own point's Jacobian.
+class MemoCountingDynamics final : public dcol::ad::FunctionImpl {
+ public:
+  MemoCountingDynamics() : FunctionImpl("memo counting", 4, 2) {
+    jacobian_pattern_ = {{0, 1}, {1, 2}};
+    hessian_pattern_ = {{2, 2}};
+  }
+  std::unique_ptr<dcol::ad::FunctionWorkspace> make_workspace() const override {
+    return std::make_unique<dcol::ad::FunctionWorkspace>();
+  }
+  void eval(dcol::ad::FunctionWorkspace&, const double* z, double* out) const override {
+    out[0] = z[1];
+    out[1] = z[2] + 0.5 * z[2] * z[2];
+  }
+  void jacobian(dcol::ad::FunctionWorkspace& ws, const double* z, double* out,
+                double* jac) const override {
+    eval(ws, z, out);
+    jac[0] = 1.0;
+    jac[1] = 1.0 + z[2];
+  }
+  void hessian(dcol::ad::FunctionWorkspace&, const double*, const double* weights,
+               double* hess) const override {
+    ++without_memo;
+    hess[0] = weights[1];
+  }
+  int memo_size() const override { return 5; }
+  void jacobian_keeping(dcol::ad::FunctionWorkspace& ws, const double* z, double* out, double* jac,
+                        double* memo) const override {
+    jacobian(ws, z, out, jac);
+    memo[0] = 1.0;
+    std::copy(z, z + 4, memo + 1);
+  }
+  void hessian_from(dcol::ad::FunctionWorkspace&, const double* z, const double* weights,
+                    double* hess, const double* memo) const override {
+    ++(memo[0] == 1.0 && std::equal(z, z + 4, memo + 1) ? from_memo : stale_memo);
+    hess[0] = weights[1];
+  }
+  mutable std::atomic<int> from_memo{0}, stale_memo{0}, without_memo{0};
+};
+
+TEST(Memo, AHessianAfterAJacobianAtTheSamePointReadsEachPointsMemo) {
+  for (const Scheme scheme : {Scheme::kTrapezoidal, Scheme::kHermiteSimpsonSeparated,
+                              Scheme::kHermiteSimpsonCompressed}) {
+    for (const int threads : {1, 2}) {
+      SCOPED_TRACE(std::string(dcol::transcription::to_string(scheme)) + ", threads " +
+                   std::to_string(threads));
+      auto dynamics = std::make_shared<MemoCountingDynamics>();
+      dcol::ocp::Problem problem = dcol::models::double_integrator_min_energy();
+      problem.phase(0).set_dynamics(dcol::ad::VectorFunction(dynamics));
+      const int intervals = 9;
+      Transcription nlp(problem, PhaseGrid{scheme, Mesh::uniform(intervals)});
+      nlp.set_threads(threads);
+      VectorXd x = nlp.initial_point();
+      for (int i = 0; i < x.size(); ++i) x[i] += 0.01 * i;
+      VectorXd jac(static_cast<dcol::Index>(nlp.jacobian_pattern().size()));
+      VectorXd hess(static_cast<dcol::Index>(nlp.hessian_pattern().size()));
+      const VectorXd lambda = VectorXd::Ones(nlp.num_constraints());
+      ASSERT_TRUE(nlp.jacobian(x.data(), jac.data()));
+      ASSERT_TRUE(nlp.hessian(x.data(), 1.0, lambda.data(), hess.data()));
+      // Every point at which the dynamics are evaluated: nodes, and midpoints but for trapezoidal.
+      const int points = scheme == Scheme::kTrapezoidal ? intervals + 1 : 2 * intervals + 1;
+      EXPECT_EQ(dynamics->from_memo.load(), points);
+      EXPECT_EQ(dynamics->stale_memo.load(), 0);
+      EXPECT_EQ(dynamics->without_memo.load(), 0);
+      // A Hessian at a new point takes the Jacobians there first, so it reads fresh memos too.
+      x *= 1.5;
+      ASSERT_TRUE(nlp.hessian(x.data(), 1.0, lambda.data(), hess.data()));
+      ASSERT_TRUE(nlp.jacobian(x.data(), jac.data()));
+      ASSERT_TRUE(nlp.hessian(x.data(), 1.0, lambda.data(), hess.data()));
+      EXPECT_EQ(dynamics->from_memo.load(), 3 * points);
+      EXPECT_EQ(dynamics->stale_memo.load(), 0);
+      EXPECT_EQ(dynamics->without_memo.load(), 0);
+    }
+  }
 }
 
 TEST(Layout, SizesFollowTheScheme) {

@@ -304,6 +304,16 @@ phases:
                                dir + "/p.yaml:7:12)"));
   EXPECT_THAT(read_text(dir + "/out/result.json"),
               HasSubstr("\"diagnosis\": \"" + dir + "/p.yaml:8:25"));
+  // The guess's summary says that H and the simulation are not finite, rather than numbers.
+  EXPECT_THAT(r.out, HasSubstr("    Hamiltonian: not finite at 21 of 21 grid points\n"));
+  EXPECT_THAT(r.out, HasSubstr("  simulation: failed, phase 'p': the integration stopped at t = 0 "
+                               "(the state or its derivative became non-finite)\n"));
+  EXPECT_THAT(r.out, Not(HasSubstr("largest state deviation")));
+  EXPECT_THAT(r.out, HasSubstr("function 'phase 'p' dynamics' returned nan at output 1"));
+  EXPECT_THAT(r.out, Not(HasSubstr("-nan")));
+  const std::string json = read_text(dir + "/out/result.json");
+  EXPECT_THAT(json, HasSubstr("\"hamiltonian_mean\": null"));
+  EXPECT_THAT(json, HasSubstr("\"hamiltonian_not_finite\": 21"));
 }
 
 TEST(CliSolve, AResultSeedsAnotherSolve) {

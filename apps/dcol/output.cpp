@@ -303,6 +303,7 @@ OutputReport write_outputs(const io::ProblemFile& file, const solution::Solution
         if (ph.has_hamiltonian) {
           w.field("hamiltonian_mean", ph.hamiltonian_mean);
           w.field("hamiltonian_spread", ph.hamiltonian_spread);
+          w.field("hamiltonian_not_finite", ph.hamiltonian_not_finite);
         }
         w.end_object();
       }

@@ -16,24 +16,6 @@
 
 namespace dcol::cli {
 
-namespace {
-
-const char* status_name(sim::IntegrationStatus s) {
-  switch (s) {
-    case sim::IntegrationStatus::kSuccess:
-      return "success";
-    case sim::IntegrationStatus::kMaxStepsReached:
-      return "the step limit was reached";
-    case sim::IntegrationStatus::kStepSizeUnderflow:
-      return "the step size underflowed";
-    case sim::IntegrationStatus::kNonFinite:
-      return "the state became non-finite";
-  }
-  return "";
-}
-
-}  // namespace
-
 int simulate_command(const SimulateArgs& args, std::ostream& out, std::ostream& err) {
   namespace fs = std::filesystem;
   const std::string json = result_json_path(args.result);
@@ -144,7 +126,7 @@ int simulate_command(const SimulateArgs& args, std::ostream& out, std::ostream& 
     out << "phase " << traj.name << ": " << (ok ? "integrated" : "integration stopped")
         << " from t = " << format_number(traj.t0) << " to " << format_number(r.final_time) << " in "
         << r.stats.accepted_steps << " steps"
-        << (ok ? "" : std::string(": ") + status_name(r.status)) << "\n";
+        << (ok ? "" : std::string(": ") + sim::to_string(r.status)) << "\n";
     for (int i = 0; i < nx; ++i) {
       out << "  largest deviation of " << traj.state_names[static_cast<std::size_t>(i)] << ": "
           << format_number(worst[i], 3) << " at t = " << format_number(worst_t[i], 6) << "\n";

@@ -238,15 +238,22 @@ int solve_command(const SolveArgs& given, std::ostream& out, std::ostream& err) 
       for (const auto& [name, v] : ph.max_abs_state)
         out << " " << name << " " << format_number(v, 4);
       out << "\n";
-      if (ph.has_hamiltonian) {
+      if (ph.has_hamiltonian && ph.hamiltonian_not_finite > 0) {
+        out << "    Hamiltonian: not finite at " << ph.hamiltonian_not_finite << " of "
+            << ph.hamiltonian_points << " grid points\n";
+      } else if (ph.has_hamiltonian) {
         out << "    Hamiltonian: mean " << format_number(ph.hamiltonian_mean, 6) << ", spread "
             << format_number(ph.hamiltonian_spread, 3) << "\n";
       }
     }
   }
-  if (solution.simulation.done) {
-    out << "  simulation: largest state deviation "
-        << format_number(solution.simulation.max_deviation, 3) << " (" << solution.simulation.state
+  if (solution.simulation.done && !solution.simulation.integrated) {
+    out << "  simulation: failed, " << solution.simulation.message << "\n";
+  }
+  if (solution.simulation.done && !solution.simulation.state.empty()) {
+    out << "  simulation" << (solution.simulation.integrated ? "" : " up to there")
+        << ": largest state deviation " << format_number(solution.simulation.max_deviation, 3)
+        << " (" << solution.simulation.state
         << " at t = " << format_number(solution.simulation.time, 4) << "), at the end "
         << format_number(solution.simulation.final_deviation, 3) << "\n";
   }

@@ -1,6 +1,7 @@
 #include "dcol/solution/simulation.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 #include "dcol/ocp/evaluator.hpp"
 #include "dcol/sim/integrator.hpp"
@@ -39,8 +40,10 @@ void verify_by_simulation(const ocp::Problem& problem, Solution& solution,
     }
     if (r.status != sim::IntegrationStatus::kSuccess) {
       check.integrated = false;
-      check.message = "phase '" + traj.name +
-                      "': the integration stopped at t = " + std::to_string(r.final_time);
+      char at[32];
+      std::snprintf(at, sizeof at, "%.6g", r.final_time);
+      check.message = "phase '" + traj.name + "': the integration stopped at t = " + at + " (" +
+                      sim::to_string(r.status) + ")";
     }
     VectorXd scale = VectorXd::Ones(traj.num_states());
     for (Index k = 0; k < traj.states.cols(); ++k) {

@@ -1043,8 +1043,14 @@ bool Transcription::Impl::check_values(const Instance& inst) {
   for (int i = 0; i < m; ++i) {
     if (!std::isfinite(out[i])) {
       std::ostringstream msg;
-      msg << "function '" << inst.fn(*this).name() << "' returned " << out[i] << " at output " << i
-          << " (" << inst.where << ", inputs";
+      // A NaN's sign means nothing: "nan", never "-nan".
+      msg << "function '" << inst.fn(*this).name() << "' returned ";
+      if (std::isnan(out[i])) {
+        msg << "nan";
+      } else {
+        msg << out[i];
+      }
+      msg << " at output " << i << " (" << inst.where << ", inputs";
       const int n = inst.fn(*this).num_inputs();
       for (int a = 0; a < n; ++a) msg << (a ? ", " : " ") << z_[inst.z + a];
       msg << ")";

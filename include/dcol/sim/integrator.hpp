@@ -41,6 +41,21 @@ struct IntegratorOptions {
 
 enum class IntegrationStatus { kSuccess, kMaxStepsReached, kStepSizeUnderflow, kNonFinite };
 
+// Why an integration stopped, as a phrase for messages.
+inline const char* to_string(IntegrationStatus s) {
+  switch (s) {
+    case IntegrationStatus::kSuccess:
+      return "success";
+    case IntegrationStatus::kMaxStepsReached:
+      return "the step limit was reached";
+    case IntegrationStatus::kStepSizeUnderflow:
+      return "the step size underflowed";
+    case IntegrationStatus::kNonFinite:
+      return "the state or its derivative became non-finite";
+  }
+  return "";
+}
+
 struct IntegrationStats {
   long accepted_steps = 0;
   long rejected_steps = 0;

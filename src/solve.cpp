@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "dcol/core/error.hpp"
 #include "dcol/solution/adjoints.hpp"
@@ -26,6 +27,36 @@ std::vector<transcription::PhaseGrid> grids_for(const ocp::Problem& problem,
   return options.grids;
 }
 
+namespace {
+
+// The rows of g that lie farthest outside their bounds, worst first.
+std::vector<solution::ConstraintViolation> worst_violations(const Transcription& nlp,
+                                                            const VectorXd& g) {
+  std::vector<solution::ConstraintViolation> worst;
+  const int m = nlp.num_constraints();
+  if (g.size() != m) return worst;
+  VectorXd xl(nlp.num_variables()), xu(nlp.num_variables()), gl(m), gu(m);
+  nlp.bounds(xl, xu, gl, gu);
+  std::vector<std::pair<double, int>> rows;
+  for (int i = 0; i < m; ++i) {
+    // NaN compares false: such a row counts as violated by infinity.
+    const double v = std::isnan(g[i]) ? std::numeric_limits<double>::infinity()
+                                      : std::max({0.0, gl[i] - g[i], g[i] - gu[i]});
+    if (v > 0.0) rows.push_back({v, i});
+  }
+  const auto keep = std::min<std::size_t>(rows.size(), solution::Solution::kWorstViolations);
+  std::partial_sort(rows.begin(), rows.begin() + static_cast<std::ptrdiff_t>(keep), rows.end(),
+                    [](const auto& a, const auto& b) {
+                      return a.first > b.first || (a.first == b.first && a.second < b.second);
+                    });
+  for (std::size_t k = 0; k < keep; ++k) {
+    worst.push_back({nlp.describe_row(rows[k].second), g[rows[k].second], rows[k].first});
+  }
+  return worst;
+}
+
+}  // namespace
+
 solution::Solution extract_solution(const Transcription& nlp, const nlp::SolveResult& result) {
   const transcription::Layout& layout = nlp.layout();
   const ocp::Problem& problem = nlp.problem();
@@ -38,6 +69,7 @@ solution::Solution extract_solution(const Transcription& nlp, const nlp::SolveRe
   s.wall_seconds = result.wall_seconds;
   s.evaluation_seconds = result.evaluation_seconds;
   s.primal_infeasibility = result.primal_infeasibility;
+  s.worst_violations = worst_violations(nlp, result.constraints);
   s.kkt_forecast = result.kkt_forecast;
   s.nlp = result.solution;
   s.parameters = x.segment(layout.parameter, layout.num_parameters);

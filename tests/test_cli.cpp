@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "cli.hpp"
@@ -314,6 +315,37 @@ phases:
   const std::string json = read_text(dir + "/out/result.json");
   EXPECT_THAT(json, HasSubstr("\"hamiltonian_mean\": null"));
   EXPECT_THAT(json, HasSubstr("\"hamiltonian_not_finite\": 21"));
+}
+
+TEST(CliSolve, AnInfeasibleProblemFailsAndNamesItsMostViolatedRows) {
+  // |u| <= 0.1 moves the double integrator at most 0.025 from rest to rest in 1 s, not 1.
+  const std::string dir = temp_dir("infeasible");
+  write_text(dir + "/p.yaml", R"(name: too_far
+phases:
+  - name: p
+    states: [x, v]
+    controls: [u]
+    dynamics: {x: v, v: u}
+    objective: {lagrange: u^2}
+    time: {initial: 0, final: 1}
+    bounds: {controls: {u: [-0.1, 0.1]}, initial: {x: 0, v: 0}, final: {x: 1, v: 0}}
+)");
+  const CliRun r = run({"solve", dir + "/p.yaml", "-o", dir + "/out", "-q", "--no-plots"});
+  EXPECT_EQ(r.code, 1) << r.out << r.err;
+  EXPECT_THAT(r.out, HasSubstr("too_far: NOT solved (locally infeasible)"));
+  EXPECT_THAT(r.out, HasSubstr("  largest constraint violations at the last point:\n    0.0"));
+  EXPECT_THAT(r.out, HasSubstr("  phase 'p', collocation defect of state 'x' on interval "));
+  const auto json = YAML::LoadFile(dir + "/out/result.json");
+  const YAML::Node worst = json["worst_violations"];
+  ASSERT_EQ(worst.size(), 5u);
+  double previous = std::numeric_limits<double>::infinity();
+  for (const auto& w : worst) {
+    const double v = w["violation"].as<double>();
+    EXPECT_GT(v, 1e-3);
+    EXPECT_LE(v, previous);
+    previous = v;
+    EXPECT_THAT(w["row"].as<std::string>(), HasSubstr("phase 'p', "));
+  }
 }
 
 TEST(CliSolve, AResultSeedsAnotherSolve) {

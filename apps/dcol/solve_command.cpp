@@ -199,6 +199,12 @@ int solve_command(const SolveArgs& given, std::ostream& out, std::ostream& err) 
   if (!solution.succeeded() && solution.message != status) {
     out << "  " << solution.message << "\n";
   }
+  if (!solution.succeeded() && !solution.worst_violations.empty()) {
+    out << "  largest constraint violations at the last point:\n";
+    for (const solution::ConstraintViolation& v : solution.worst_violations) {
+      out << "    " << format_number(v.violation, 3) << "  " << v.row << "\n";
+    }
+  }
   if (!run.diagnosis.empty()) out << "  " << run.diagnosis << "\n";
   const io::StageFile* last_stage =
       file.continuation && !file.stages.empty()

@@ -15,11 +15,11 @@ namespace dcol::io {
 
 const std::vector<std::string>& solution_keys() {
   static const std::vector<std::string> keys = {
-      "status",          "succeeded",          "message",
-      "objective",       "iterations",         "setup_seconds",
-      "wall_seconds",    "evaluation_seconds", "primal_infeasibility",
-      "parameter_names", "parameters",         "phases",
-      "multipliers"};
+      "status",           "succeeded",          "message",
+      "objective",        "iterations",         "setup_seconds",
+      "wall_seconds",     "evaluation_seconds", "primal_infeasibility",
+      "worst_violations", "parameter_names",    "parameters",
+      "phases",           "multipliers"};
   return keys;
 }
 

@@ -47,6 +47,15 @@ void write_json(std::ostream& out, const Solution& s) {
   w.field("wall_seconds", s.wall_seconds);
   w.field("evaluation_seconds", s.evaluation_seconds);
   w.field("primal_infeasibility", s.primal_infeasibility);
+  w.key("worst_violations").begin_array();
+  for (const ConstraintViolation& v : s.worst_violations) {
+    w.begin_object();
+    w.field("row", v.row);
+    w.field("value", v.value);
+    w.field("violation", v.violation);
+    w.end_object();
+  }
+  w.end_array();
   w.field("parameter_names", s.parameter_names);
   w.field("parameters", s.parameters);
   w.key("phases").begin_array();

@@ -23,6 +23,13 @@ struct SimulationCheck {
   std::string message;
 };
 
+// A constraint row of the NLP that the solver's last point violates, and by how much.
+struct ConstraintViolation {
+  std::string row;         // as Transcription::describe_row names it
+  double value = 0.0;      // g(x)
+  double violation = 0.0;  // its distance to the row's bounds (unscaled)
+};
+
 // A constraint's smallest margin (distance to the nearer bound, negative when violated) over a
 // dense sampling of the trajectory, and over the nodes alone.
 struct ConstraintMargin {
@@ -58,6 +65,10 @@ struct Solution {
   double wall_seconds = 0.0;        // the solver's run
   double evaluation_seconds = 0.0;  // of which inside function and derivative evaluations
   double primal_infeasibility = 0.0;
+  // The most violated constraint rows at the last point, worst first (at most
+  // kWorstViolations), so that an unsolved problem shows where it is infeasible.
+  static constexpr int kWorstViolations = 5;
+  std::vector<ConstraintViolation> worst_violations;
   linalg::KktForecastCounts kkt_forecast;  // with nlp::SolverOptions::factorise_ahead
   std::vector<PhaseTrajectory> phases;
   std::vector<std::string> parameter_names;

@@ -226,7 +226,7 @@ OutputReport write_outputs(const io::ProblemFile& file, const solution::Solution
   const ocp::Problem& problem = stage != nullptr ? stage->problem : file.problem;
   const std::string& builtin = stage != nullptr ? stage->builtin : file.builtin;
   const nlp::SolverOptions& solver = route != nullptr && route->last_stage() >= 0
-                                         ? route->solver_options[route->last_stage()]
+                                         ? route->settings[route->last_stage()].solver
                                          : file.solve.solver;
 
   io::TrajectoryTable table(solution, samples);
@@ -367,8 +367,8 @@ OutputReport write_outputs(const io::ProblemFile& file, const solution::Solution
         w.begin_object();
         w.field("name", sf.name);
         w.field("model", sf.builtin.empty() ? std::string("expressions") : sf.builtin);
-        w.field("warm_start_multipliers", i < route->warm_start_multipliers.size()
-                                              ? route->warm_start_multipliers[i]
+        w.field("warm_start_multipliers", i < route->settings.size()
+                                              ? route->settings[i].warm_start_multipliers
                                               : sf.warm_start_multipliers);
         if (i < route->result.stages.size()) {
           const StageResult& r = route->result.stages[i];

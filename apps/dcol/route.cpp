@@ -151,8 +151,7 @@ RouteOutcome run_route(const io::ProblemFile& file, const solution::Solution* st
     } else if (err != nullptr && out.seeded) {
       *err << "start: " << from << "\n";
     }
-    out.solver_options.push_back(stage.options.solver);
-    out.warm_start_multipliers.push_back(stage.warm_start_multipliers);
+    out.settings.push_back({stage.options.solver, stage.warm_start_multipliers});
     try {
       ContinuationResult one = solve_continuation({stage}, previous);
       out.result.stages.push_back(std::move(one.stages.front()));

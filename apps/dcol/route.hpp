@@ -22,10 +22,14 @@ struct Progress {
 struct RouteOutcome {
   // One StageResult per stage run; the run stops after the first stage that fails.
   ContinuationResult result;
-  // The solver options each stage ran with (a seeded stage's include the seeder's).
-  std::vector<nlp::SolverOptions> solver_options;
-  std::vector<bool> warm_start_multipliers;  // per stage run, as used
-  std::string start;                         // how the first stage started, in words
+  // How each stage run was started, as used: its solver options (a seeded stage's include the
+  // seeder's) and whether it took the previous solution's multipliers.
+  struct StageSettings {
+    nlp::SolverOptions solver;
+    bool warm_start_multipliers = true;
+  };
+  std::vector<StageSettings> settings;
+  std::string start;  // how the first stage started, in words
   bool seeded = false;
   int failed_stage = -1;         // the index of the stage that failed, or -1
   std::string evaluation_error;  // the message when a stage threw an EvaluationError

@@ -317,6 +317,27 @@ phases:
   EXPECT_THAT(json, HasSubstr("\"hamiltonian_not_finite\": 21"));
 }
 
+TEST(CliSolve, TheDiagnosisOfANonFiniteValueIsAtTheExactPoint) {
+  // sqrt(x - 0.1234567) at x(0) = 0.123456699: rounded to 6 digits the point would be finite.
+  const std::string dir = temp_dir("exact");
+  write_text(dir + "/p.yaml", R"(name: exact
+phases:
+  - name: p
+    states: [x, v]
+    controls: [u]
+    dynamics: {x: v, v: u + sqrt(x - 0.1234567)}
+    objective: {lagrange: u^2}
+    time: {initial: 0, final: 1}
+    bounds: {initial: {x: 0.123456699, v: 0}, final: {x: 1, v: 0}}
+)");
+  const CliRun r = run({"solve", dir + "/p.yaml", "-o", dir + "/out", "-q", "--no-plots"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_THAT(r.out, HasSubstr("returned nan at output 1 (phase 'p', node 0, inputs 0.123456699, "
+                               "0, 0, 0)"));
+  EXPECT_THAT(r.out, HasSubstr("at (x = 0.123456699, v = 0, u = 0, t = 0): output 'phase 'p' "
+                               "dynamics of 'v'' is nan: sqrt(-9.99"));
+}
+
 TEST(CliSolve, AnInfeasibleProblemFailsAndNamesItsMostViolatedRows) {
   // |u| <= 0.1 moves the double integrator at most 0.025 from rest to rest in 1 s, not 1.
   const std::string dir = temp_dir("infeasible");

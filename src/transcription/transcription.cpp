@@ -13,6 +13,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <sstream>
 
@@ -22,6 +24,20 @@
 namespace dcol::transcription {
 
 namespace {
+
+// The shortest decimal text that reads back as v exactly: the failure messages' inputs are read
+// back to re-evaluate the function there (io/expression_function.cpp), and a rounded point may
+// not fail.
+// A NaN's sign means nothing: "nan", never "-nan".
+std::string round_trip(double v) {
+  if (std::isnan(v)) return "nan";
+  char buf[32];
+  for (int digits = 6; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  return buf;
+}
 
 struct MapEntry {
   int var;
@@ -1043,16 +1059,10 @@ bool Transcription::Impl::check_values(const Instance& inst) {
   for (int i = 0; i < m; ++i) {
     if (!std::isfinite(out[i])) {
       std::ostringstream msg;
-      // A NaN's sign means nothing: "nan", never "-nan".
-      msg << "function '" << inst.fn(*this).name() << "' returned ";
-      if (std::isnan(out[i])) {
-        msg << "nan";
-      } else {
-        msg << out[i];
-      }
-      msg << " at output " << i << " (" << inst.where << ", inputs";
+      msg << "function '" << inst.fn(*this).name() << "' returned " << round_trip(out[i])
+          << " at output " << i << " (" << inst.where << ", inputs";
       const int n = inst.fn(*this).num_inputs();
-      for (int a = 0; a < n; ++a) msg << (a ? ", " : " ") << z_[inst.z + a];
+      for (int a = 0; a < n; ++a) msg << (a ? ", " : " ") << round_trip(z_[inst.z + a]);
       msg << ")";
       last_error = msg.str();
       return false;

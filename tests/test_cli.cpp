@@ -317,19 +317,22 @@ phases:
   EXPECT_THAT(json, HasSubstr("\"hamiltonian_not_finite\": 21"));
 }
 
+// A problem file of x' = v, v' = `v_dot` in phase 'p', min int u^2 over [0, 1], to rest at x = 1,
+// with `bounds` (a flow map's entries) before the final ones.
+std::string double_integrator_file(const std::string& name, const std::string& v_dot,
+                                   const std::string& bounds) {
+  return "name: " + name +
+         "\nphases:\n  - name: p\n    states: [x, v]\n    controls: [u]\n    dynamics: {x: v, v: " +
+         v_dot +
+         "}\n    objective: {lagrange: u^2}\n    time: {initial: 0, final: 1}\n    bounds: {" +
+         bounds + ", final: {x: 1, v: 0}}\n";
+}
+
 TEST(CliSolve, TheDiagnosisOfANonFiniteValueIsAtTheExactPoint) {
   // sqrt(x - 0.1234567) at x(0) = 0.123456699: rounded to 6 digits the point would be finite.
   const std::string dir = temp_dir("exact");
-  write_text(dir + "/p.yaml", R"(name: exact
-phases:
-  - name: p
-    states: [x, v]
-    controls: [u]
-    dynamics: {x: v, v: u + sqrt(x - 0.1234567)}
-    objective: {lagrange: u^2}
-    time: {initial: 0, final: 1}
-    bounds: {initial: {x: 0.123456699, v: 0}, final: {x: 1, v: 0}}
-)");
+  write_text(dir + "/p.yaml", double_integrator_file("exact", "u + sqrt(x - 0.1234567)",
+                                                     "initial: {x: 0.123456699, v: 0}"));
   const CliRun r = run({"solve", dir + "/p.yaml", "-o", dir + "/out", "-q", "--no-plots"});
   EXPECT_EQ(r.code, 1);
   EXPECT_THAT(r.out, HasSubstr("returned nan at output 1 (phase 'p', node 0, inputs 0.123456699, "
@@ -341,16 +344,9 @@ phases:
 TEST(CliSolve, AnInfeasibleProblemFailsAndNamesItsMostViolatedRows) {
   // |u| <= 0.1 moves the double integrator at most 0.025 from rest to rest in 1 s, not 1.
   const std::string dir = temp_dir("infeasible");
-  write_text(dir + "/p.yaml", R"(name: too_far
-phases:
-  - name: p
-    states: [x, v]
-    controls: [u]
-    dynamics: {x: v, v: u}
-    objective: {lagrange: u^2}
-    time: {initial: 0, final: 1}
-    bounds: {controls: {u: [-0.1, 0.1]}, initial: {x: 0, v: 0}, final: {x: 1, v: 0}}
-)");
+  write_text(
+      dir + "/p.yaml",
+      double_integrator_file("too_far", "u", "controls: {u: [-0.1, 0.1]}, initial: {x: 0, v: 0}"));
   const CliRun r = run({"solve", dir + "/p.yaml", "-o", dir + "/out", "-q", "--no-plots"});
   EXPECT_EQ(r.code, 1) << r.out << r.err;
   EXPECT_THAT(r.out, HasSubstr("too_far: NOT solved (locally infeasible)"));

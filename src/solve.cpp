@@ -39,7 +39,8 @@ std::vector<solution::ConstraintViolation> worst_violations(const Transcription&
   nlp.bounds(xl, xu, gl, gu);
   std::vector<std::pair<double, int>> rows;
   for (int i = 0; i < m; ++i) {
-    // NaN compares false: such a row counts as violated by infinity.
+    // NaN compares false: such a row counts as violated by infinity. An infinite bound gives
+    // -inf, and 0.0 comes first so that std::max keeps it over the NaN of inf - inf.
     const double v = std::isnan(g[i]) ? std::numeric_limits<double>::infinity()
                                       : std::max({0.0, gl[i] - g[i], g[i] - gu[i]});
     if (v > 0.0) rows.push_back({v, i});
@@ -69,7 +70,8 @@ solution::Solution extract_solution(const Transcription& nlp, const nlp::SolveRe
   s.wall_seconds = result.wall_seconds;
   s.evaluation_seconds = result.evaluation_seconds;
   s.primal_infeasibility = result.primal_infeasibility;
-  s.worst_violations = worst_violations(nlp, result.constraints);
+  // Where an unsolved problem is infeasible; a solved one's rows hold to the tolerance.
+  if (!s.succeeded()) s.worst_violations = worst_violations(nlp, result.constraints);
   s.kkt_forecast = result.kkt_forecast;
   s.nlp = result.solution;
   s.parameters = x.segment(layout.parameter, layout.num_parameters);

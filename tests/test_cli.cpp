@@ -341,6 +341,27 @@ TEST(CliSolve, TheDiagnosisOfANonFiniteValueIsAtTheExactPoint) {
                                "dynamics of 'v'' is nan: sqrt(-9.99"));
 }
 
+TEST(CliSolve, ASimulationThatStopsEarlyIsReportedAsFailed) {
+  // sqrt(sin(40 pi t) + 0.001) is finite at the nodes (every 0.05) but not just after t = 0.0236.
+  const std::string dir = temp_dir("simfail");
+  write_text(dir + "/p.yaml",
+             "name: simfail\nphases:\n  - name: p\n    states: [x, v]\n    controls: [u]\n"
+             "    dynamics: {x: v + 0.01*sqrt(sin(40*pi*t) + 0.001), v: u}\n"
+             "    objective: {lagrange: u^2}\n    time: {initial: 0, final: 1}\n"
+             "    bounds: {initial: {x: 0, v: 0}, final: {x: 1, v: 0}}\ngrid: {intervals: 20}\n");
+  const CliRun r = run({"solve", dir + "/p.yaml", "-o", dir + "/out", "-q", "--no-plots"});
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_THAT(r.out, HasSubstr("  simulation: failed, phase 'p': the integration stopped at "
+                               "t = 0.0235"));
+  EXPECT_THAT(r.out, HasSubstr("(the state or its derivative became non-finite)\n"
+                               "  simulation up to there: largest state deviation "));
+  EXPECT_THAT(r.out, Not(HasSubstr("at the end")));
+  const auto json = YAML::LoadFile(dir + "/out/result.json");
+  EXPECT_FALSE(json["simulation"]["integrated"].as<bool>());
+  EXPECT_TRUE(json["simulation"]["final_deviation"].IsNull());
+  EXPECT_EQ(json["worst_violations"].size(), 0u);  // solved: nothing to list
+}
+
 TEST(CliSolve, AnInfeasibleProblemFailsAndNamesItsMostViolatedRows) {
   // |u| <= 0.1 moves the double integrator at most 0.025 from rest to rest in 1 s, not 1.
   const std::string dir = temp_dir("infeasible");
@@ -1211,7 +1232,7 @@ TEST(CliCheck, FailsOnAWrongHessianValueAndOnAHessianEntryOutsideThePattern) {
     EXPECT_EQ(r.code, 1) << r.out << r.err;
     EXPECT_THAT(r.out, HasSubstr("check FAILED"));
     EXPECT_THAT(r.out, HasSubstr("  Jacobian: largest error "));
-    EXPECT_THAT(r.out, Not(HasSubstr("Jacobian: largest error 0.1")));
+    EXPECT_THAT(r.out, testing::ContainsRegex("\n  Jacobian: largest error [-+.e0-9]+\n"));
     EXPECT_THAT(r.out, HasSubstr("  Hessian: largest error "));
     EXPECT_THAT(r.out, HasSubstr("> threshold 1e-06\n    "));
     EXPECT_THAT(r.out, HasSubstr("d2 L / d phase 'motion' state 'v' at "));

@@ -1,6 +1,7 @@
 // Trajectories rebuilt with each scheme's interpolant, and the CSV and JSON writers.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <limits>
@@ -209,6 +210,45 @@ TEST(Writers, MalformedResultFilesNameTheProblem) {
 // The report: Bryson-Denham with x <= l as a path constraint is active on [3l, 1 - 3l] with
 // u = 0 there (analytic); the minimum-time double integrator is bang-bang, its control at a bound
 // all the time.
+TEST(Solution, AFailedSolveListsItsMostViolatedRowsWorstFirst) {
+  const auto problem = dcol::models::brachistochrone();
+  dcol::transcription::Transcription nlp(problem,
+                                         {Scheme::kHermiteSimpsonSeparated, Mesh::uniform(4)});
+  const int n = nlp.num_variables(), m = nlp.num_constraints();
+  VectorXd xl(n), xu(n), gl(m), gu(m);
+  nlp.bounds(xl, xu, gl, gu);
+  dcol::nlp::SolveResult result;
+  result.status = dcol::nlp::SolveStatus::kInfeasible;
+  result.solution.x = nlp.initial_point();
+  // Every row on its bounds (the defects are equalities at 0), then five violated and one more.
+  result.constraints = gl.cwiseMax(VectorXd::Constant(m, -1.0)).cwiseMin(gu);
+  result.constraints[2] = gl[2] - 0.5;  // below
+  result.constraints[5] = std::nan("");
+  result.constraints[7] = gu[7] + 0.25;  // above; ties with row 9, listed by row
+  result.constraints[9] = gu[9] + 0.25;
+  result.constraints[11] = gl[11] - 1e-3;
+  result.constraints[12] = gu[12] + 1e-6;  // the sixth: not listed
+  const auto worst = dcol::extract_solution(nlp, result).worst_violations;
+  ASSERT_EQ(static_cast<int>(worst.size()), dcol::solution::Solution::kWorstViolations);
+  const int rows[] = {5, 2, 7, 9, 11};
+  const double by[] = {std::numeric_limits<double>::infinity(), 0.5, 0.25, 0.25, 1e-3};
+  for (int k = 0; k < 5; ++k) {
+    SCOPED_TRACE(k);
+    EXPECT_EQ(worst[k].row, nlp.describe_row(rows[k]));
+    EXPECT_DOUBLE_EQ(worst[k].violation, by[k]);
+    if (k > 0) {
+      EXPECT_EQ(worst[k].value, result.constraints[rows[k]]);
+    }
+  }
+  EXPECT_TRUE(std::isnan(worst[0].value));
+  // A solved problem lists none; nor does a result without constraint values.
+  result.status = dcol::nlp::SolveStatus::kSolved;
+  EXPECT_TRUE(dcol::extract_solution(nlp, result).worst_violations.empty());
+  result.status = dcol::nlp::SolveStatus::kEvaluationError;
+  result.constraints.resize(0);
+  EXPECT_TRUE(dcol::extract_solution(nlp, result).worst_violations.empty());
+}
+
 TEST(Report, ActiveArcControlsAndBoundShares) {
   const double l = 1.0 / 9.0;
   dcol::ocp::Problem problem = dcol::models::bryson_denham(l);

@@ -1,4 +1,5 @@
 // Helpers shared by the commands.
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -125,6 +126,7 @@ std::string result_json_path(const std::string& result) {
 }
 
 std::string format_number(double v, int digits) {
+  if (std::isnan(v)) return "nan";  // its sign means nothing
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.*g", digits, v);
   return buf;

@@ -300,10 +300,10 @@ OutputReport write_outputs(const io::ProblemFile& file, const solution::Solution
         w.key("max_abs_state").begin_object();
         for (const auto& [name, v] : ph.max_abs_state) w.field(name, v);
         w.end_object();
-        if (ph.has_hamiltonian) {
-          w.field("hamiltonian_mean", ph.hamiltonian_mean);
-          w.field("hamiltonian_spread", ph.hamiltonian_spread);
-          w.field("hamiltonian_not_finite", ph.hamiltonian_not_finite);
+        if (ph.hamiltonian.points > 0) {
+          w.field("hamiltonian_mean", ph.hamiltonian.mean);
+          w.field("hamiltonian_spread", ph.hamiltonian.spread);
+          w.field("hamiltonian_not_finite", ph.hamiltonian.not_finite);
         }
         w.end_object();
       }

@@ -244,24 +244,29 @@ int solve_command(const SolveArgs& given, std::ostream& out, std::ostream& err) 
       for (const auto& [name, v] : ph.max_abs_state)
         out << " " << name << " " << format_number(v, 4);
       out << "\n";
-      if (ph.has_hamiltonian && ph.hamiltonian_not_finite > 0) {
-        out << "    Hamiltonian: not finite at " << ph.hamiltonian_not_finite << " of "
-            << ph.hamiltonian_points << " grid points\n";
-      } else if (ph.has_hamiltonian) {
-        out << "    Hamiltonian: mean " << format_number(ph.hamiltonian_mean, 6) << ", spread "
-            << format_number(ph.hamiltonian_spread, 3) << "\n";
+      if (ph.hamiltonian.points > 0 && ph.hamiltonian.not_finite > 0) {
+        out << "    Hamiltonian: not finite at " << ph.hamiltonian.not_finite << " of "
+            << ph.hamiltonian.points << " grid points\n";
+      } else if (ph.hamiltonian.points > 0) {
+        out << "    Hamiltonian: mean " << format_number(ph.hamiltonian.mean, 6) << ", spread "
+            << format_number(ph.hamiltonian.spread, 3) << "\n";
       }
     }
   }
-  if (solution.simulation.done && !solution.simulation.integrated) {
-    out << "  simulation: failed, " << solution.simulation.message << "\n";
-  }
-  if (solution.simulation.done && !solution.simulation.state.empty()) {
-    out << "  simulation" << (solution.simulation.integrated ? "" : " up to there")
-        << ": largest state deviation " << format_number(solution.simulation.max_deviation, 3)
-        << " (" << solution.simulation.state
-        << " at t = " << format_number(solution.simulation.time, 4) << "), at the end "
-        << format_number(solution.simulation.final_deviation, 3) << "\n";
+  const solution::SimulationCheck& sim = solution.simulation;
+  if (sim.done) {
+    if (!sim.integrated) out << "  simulation: failed, " << sim.message << "\n";
+    if (sim.integrated || !sim.state.empty()) {
+      out << "  simulation" << (sim.integrated ? "" : " up to there")
+          << ": largest state deviation " << format_number(sim.max_deviation, 3);
+      if (!sim.state.empty()) {
+        out << " (";
+        if (solution.phases.size() > 1) out << "phase " << solution.phases[sim.phase].name << ", ";
+        out << sim.state << " at t = " << format_number(sim.time, 4) << ")";
+      }
+      if (sim.integrated) out << ", at the end " << format_number(sim.final_deviation, 3);
+      out << "\n";
+    }
   }
   for (Index i = 0; i < solution.parameters.size(); ++i) {
     out << "  parameter " << solution.parameter_names[static_cast<std::size_t>(i)] << " = "

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "dcol/ocp/evaluator.hpp"
 
@@ -120,9 +121,14 @@ void estimate_adjoints(const transcription::Transcription& nlp, const nlp::Start
 
 HamiltonianSummary summarize_hamiltonian(const PhaseTrajectory& phase) {
   HamiltonianSummary s;
-  if (phase.hamiltonian.size() == 0) return s;
-  s.mean = phase.hamiltonian.mean();
-  s.spread = phase.hamiltonian.maxCoeff() - phase.hamiltonian.minCoeff();
+  const VectorXd& h = phase.hamiltonian;
+  s.points = static_cast<int>(h.size());
+  if (s.points == 0) return s;
+  s.not_finite = static_cast<int>((!h.array().isFinite()).count());
+  // maxCoeff and minCoeff are undefined with NaN: mean and spread only of a finite H.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  s.mean = s.not_finite == 0 ? h.mean() : nan;
+  s.spread = s.not_finite == 0 ? h.maxCoeff() - h.minCoeff() : nan;
   return s;
 }
 

@@ -2,15 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "dcol/ocp/evaluator.hpp"
 
 namespace dcol::solution {
-
-namespace {
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-}  // namespace
 
 Report make_report(const ocp::Problem& problem, const Solution& solution,
                    const ReportOptions& options) {
@@ -90,16 +85,7 @@ Report make_report(const ocp::Problem& problem, const Solution& solution,
       r.final_state.push_back({traj.state_names[i], traj.states(i, traj.states.cols() - 1)});
       r.max_abs_state.push_back({traj.state_names[i], traj.states.row(i).cwiseAbs().maxCoeff()});
     }
-    if (traj.hamiltonian.size() > 0) {
-      r.has_hamiltonian = true;
-      r.hamiltonian_points = static_cast<int>(traj.hamiltonian.size());
-      r.hamiltonian_not_finite = static_cast<int>((!traj.hamiltonian.array().isFinite()).count());
-      // maxCoeff and minCoeff are undefined with NaN: mean and spread only of a finite H.
-      r.hamiltonian_mean = r.hamiltonian_not_finite == 0 ? traj.hamiltonian.mean() : kNaN;
-      r.hamiltonian_spread = r.hamiltonian_not_finite == 0
-                                 ? traj.hamiltonian.maxCoeff() - traj.hamiltonian.minCoeff()
-                                 : kNaN;
-    }
+    r.hamiltonian = summarize_hamiltonian(traj);
     report.phases.push_back(std::move(r));
   }
   return report;

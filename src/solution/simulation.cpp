@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <string>
 
 #include "dcol/ocp/evaluator.hpp"
 #include "dcol/sim/integrator.hpp"
@@ -13,6 +15,9 @@ void verify_by_simulation(const ocp::Problem& problem, Solution& solution,
   SimulationCheck check;
   check.done = true;
   check.integrated = true;
+  auto add_failure = [&check](const std::string& what) {
+    check.message += (check.message.empty() ? "" : "; ") + what;
+  };
   for (std::size_t ph = 0; ph < solution.phases.size(); ++ph) {
     const PhaseTrajectory& traj = solution.phases[ph];
     if (!(traj.tf > traj.t0)) continue;
@@ -35,15 +40,15 @@ void verify_by_simulation(const ocp::Problem& problem, Solution& solution,
       r = sim::integrate(rhs, traj.states.col(0), traj.t0, traj.tf, io);
     } catch (const std::exception& e) {
       check.integrated = false;
-      check.message = "phase '" + traj.name + "': " + e.what();
+      add_failure("phase '" + traj.name + "': " + e.what());
       continue;
     }
     if (r.status != sim::IntegrationStatus::kSuccess) {
       check.integrated = false;
       char at[32];
       std::snprintf(at, sizeof at, "%.6g", r.final_time);
-      check.message = "phase '" + traj.name + "': the integration stopped at t = " + at + " (" +
-                      sim::to_string(r.status) + ")";
+      add_failure("phase '" + traj.name + "': the integration stopped at t = " + at + " (" +
+                  sim::to_string(r.status) + ")");
     }
     VectorXd scale = VectorXd::Ones(traj.num_states());
     for (Index k = 0; k < traj.states.cols(); ++k) {
@@ -65,6 +70,8 @@ void verify_by_simulation(const ocp::Problem& problem, Solution& solution,
       }
     }
   }
+  // A phase that stopped early has no end to compare.
+  if (!check.integrated) check.final_deviation = std::numeric_limits<double>::quiet_NaN();
   solution.simulation = check;
 }
 

@@ -31,10 +31,12 @@ double node_weight(const transcription::PhaseLayout& layout, int k);
 void estimate_adjoints(const transcription::Transcription& nlp, const nlp::StartPoint& point,
                        const VectorXd& parameters, std::vector<PhaseTrajectory>& phases);
 
-// max H - min H over the nodes, and the mean of H.
+// max H - min H over the nodes, and the mean of H; both NaN when H is not finite at some nodes.
 struct HamiltonianSummary {
   double mean = 0.0;
   double spread = 0.0;
+  int points = 0;
+  int not_finite = 0;  // nodes where H is NaN or infinite
 };
 HamiltonianSummary summarize_hamiltonian(const PhaseTrajectory& phase);
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "dcol/ocp/problem.hpp"
+#include "dcol/solution/adjoints.hpp"
 #include "dcol/solution/solution.hpp"
 
 namespace dcol::solution {
@@ -39,12 +40,7 @@ struct PhaseReport {
   std::vector<std::pair<std::string, double>> control_at_bound;  // share of [t0, tf] in [0, 1]
   std::vector<std::pair<std::string, double>> final_state;
   std::vector<std::pair<std::string, double>> max_abs_state;
-  // Over the grid points; NaN when H is not finite at hamiltonian_not_finite of them.
-  double hamiltonian_mean = 0.0;
-  double hamiltonian_spread = 0.0;
-  int hamiltonian_points = 0;
-  int hamiltonian_not_finite = 0;
-  bool has_hamiltonian = false;
+  HamiltonianSummary hamiltonian;  // over the grid points (adjoints.hpp); none without multipliers
 };
 
 struct Report {

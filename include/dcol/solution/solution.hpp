@@ -16,11 +16,11 @@ struct SimulationCheck {
   bool integrated = false;       // false: the integrator failed (message says why)
   double max_deviation = 0.0;    // max over phases, states and sample times of |x_sim - x|
   double max_relative = 0.0;     // the same, each state divided by 1 + its largest |x|
-  double final_deviation = 0.0;  // max |x_sim(tf) - x(tf)| over the phases' ends
+  double final_deviation = 0.0;  // max |x_sim(tf) - x(tf)| over the phases' ends; NaN if failed
   int phase = 0;
   std::string state;  // where the largest deviation occurs
   double time = 0.0;
-  std::string message;
+  std::string message;  // every failed phase's reason, joined by "; "
 };
 
 // A constraint row of the NLP that the solver's last point violates, and by how much.
@@ -65,8 +65,8 @@ struct Solution {
   double wall_seconds = 0.0;        // the solver's run
   double evaluation_seconds = 0.0;  // of which inside function and derivative evaluations
   double primal_infeasibility = 0.0;
-  // The most violated constraint rows at the last point, worst first (at most
-  // kWorstViolations), so that an unsolved problem shows where it is infeasible.
+  // For a solve that did not succeed, the most violated constraint rows at the last point, worst
+  // first (at most kWorstViolations): where the problem is infeasible. Empty for a solved one.
   static constexpr int kWorstViolations = 5;
   std::vector<ConstraintViolation> worst_violations;
   linalg::KktForecastCounts kkt_forecast;  // with nlp::SolverOptions::factorise_ahead

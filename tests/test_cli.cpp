@@ -360,6 +360,11 @@ TEST(CliSolve, ASimulationThatStopsEarlyIsReportedAsFailed) {
   EXPECT_FALSE(json["simulation"]["integrated"].as<bool>());
   EXPECT_TRUE(json["simulation"]["final_deviation"].IsNull());
   EXPECT_EQ(json["worst_violations"].size(), 0u);  // solved: nothing to list
+  // `dcol simulate` (its own tolerances) stops there too, and says so in its exit code.
+  const CliRun sim = run({"simulate", dir + "/out"});
+  EXPECT_EQ(sim.code, 1) << sim.out << sim.err;
+  EXPECT_THAT(sim.out, HasSubstr("phase p: integration stopped from t = 0 to 0.02"));
+  EXPECT_THAT(sim.out, HasSubstr(" steps: the state or its derivative became non-finite\n"));
 }
 
 TEST(CliSolve, AnInfeasibleProblemFailsAndNamesItsMostViolatedRows) {

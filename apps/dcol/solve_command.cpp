@@ -244,7 +244,7 @@ int solve_command(const SolveArgs& given, std::ostream& out, std::ostream& err) 
       for (const auto& [name, v] : ph.max_abs_state)
         out << " " << name << " " << format_number(v, 4);
       out << "\n";
-      if (ph.hamiltonian.points > 0 && ph.hamiltonian.not_finite > 0) {
+      if (ph.hamiltonian.not_finite > 0) {
         out << "    Hamiltonian: not finite at " << ph.hamiltonian.not_finite << " of "
             << ph.hamiltonian.points << " grid points\n";
       } else if (ph.hamiltonian.points > 0) {

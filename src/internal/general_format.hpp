@@ -14,4 +14,15 @@ inline void write_general(std::ostream& out, double v, int digits) {
   out.write(buf, r.ptr - buf);
 }
 
+// The shortest text that reads back as v exactly; NaN as "nan" (its sign means nothing).
+inline void write_shortest(std::ostream& out, double v) {
+  if (v != v) {
+    out << "nan";
+    return;
+  }
+  char buf[40];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general);
+  out.write(buf, r.ptr - buf);
+}
+
 }  // namespace dcol::internal

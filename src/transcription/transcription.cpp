@@ -13,31 +13,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <memory>
 #include <sstream>
 
+#include "../internal/general_format.hpp"
 #include "dcol/core/error.hpp"
 #include "dcol/core/thread_pool.hpp"
 
 namespace dcol::transcription {
 
 namespace {
-
-// The shortest decimal text that reads back as v exactly: the failure messages' inputs are read
-// back to re-evaluate the function there (io/expression_function.cpp), and a rounded point may
-// not fail.
-// A NaN's sign means nothing: "nan", never "-nan".
-std::string round_trip(double v) {
-  if (std::isnan(v)) return "nan";
-  char buf[32];
-  for (int digits = 6; digits <= 17; ++digits) {
-    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-    if (std::strtod(buf, nullptr) == v) break;
-  }
-  return buf;
-}
 
 struct MapEntry {
   int var;
@@ -1059,10 +1044,16 @@ bool Transcription::Impl::check_values(const Instance& inst) {
   for (int i = 0; i < m; ++i) {
     if (!std::isfinite(out[i])) {
       std::ostringstream msg;
-      msg << "function '" << inst.fn(*this).name() << "' returned " << round_trip(out[i])
-          << " at output " << i << " (" << inst.where << ", inputs";
+      // The inputs exactly: the expression diagnosis (io/expression_function.cpp) reads them
+      // back to re-evaluate there, and a rounded point may not fail.
+      msg << "function '" << inst.fn(*this).name() << "' returned ";
+      internal::write_shortest(msg, out[i]);
+      msg << " at output " << i << " (" << inst.where << ", inputs";
       const int n = inst.fn(*this).num_inputs();
-      for (int a = 0; a < n; ++a) msg << (a ? ", " : " ") << round_trip(z_[inst.z + a]);
+      for (int a = 0; a < n; ++a) {
+        msg << (a ? ", " : " ");
+        internal::write_shortest(msg, z_[inst.z + a]);
+      }
       msg << ")";
       last_error = msg.str();
       return false;
